@@ -39,6 +39,19 @@ pub trait Problem {
     /// Evaluates one candidate `x` (`x.len() == dimension()`).
     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Self::Error>;
 
+    /// Writes the `k`-th initial guess into `x` and returns `true`, or returns `false` when the
+    /// problem has no `k`-th guess (the default: none).
+    ///
+    /// Guesses `k = 0, 1, …` replace the first members of the uniformly drawn initial
+    /// population, until the first `false` or the population is full; they are clamped to the
+    /// bounds (NaN → lower bound) and count as ordinary evaluations. The uniform draws are
+    /// made first and are the same with or without guesses, so the other members and the
+    /// random stream do not depend on them. Use it for what a heuristic knows (a straight
+    /// line, the last run's best), not to fix the answer: the DE can still move every member.
+    fn initial_guess(&self, _k: usize, _x: &mut [f64]) -> bool {
+        false
+    }
+
     /// Evaluates `out.len()` candidates stored row-major in `population`
     /// (`population.len() == out.len() * dimension()`).
     fn evaluate_population(

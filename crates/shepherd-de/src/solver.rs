@@ -14,7 +14,7 @@ use crate::eval::{evaluate_batch, MaybeSync};
 use crate::memory::{finish_xi, normalise, shade_delta, xi_terms, Memory};
 use crate::rng;
 use crate::selection::{rank_key, select, Outcome};
-use crate::strategy::{best_k, make_trial, pbest_count, Parents};
+use crate::strategy::{best_k, clamp, make_trial, pbest_count, Parents};
 use crate::{
     De, Evaluation, NoopObserver, Observer, Problem, Progress, Solution, StopReason, Weights,
 };
@@ -81,6 +81,17 @@ impl De {
             for (j, v) in row.iter_mut().enumerate() {
                 let u: f64 = rng.random();
                 *v = (lower[j] + u * (upper[j] - lower[j])).min(upper[j]);
+            }
+        }
+        // The problem's guesses overwrite the first rows after the draws, so that they do not
+        // shift the random stream; a scratch row keeps a half-written `false` guess out.
+        let mut guess = vec![0.0; d];
+        for (k, row) in pop.chunks_exact_mut(d).enumerate() {
+            if !problem.initial_guess(k, &mut guess) {
+                break;
+            }
+            for ((v, &g), (&lo, &hi)) in row.iter_mut().zip(&guess).zip(lower.iter().zip(&upper)) {
+                *v = clamp(g, lo, hi);
             }
         }
         let mut evals = vec![Evaluation::feasible(0.0); np];

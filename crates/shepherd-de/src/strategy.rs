@@ -161,7 +161,7 @@ pub(crate) fn make_trial<R: RngCore>(
 
 /// Clamps to `[lo, hi]`; NaN becomes `lo`.
 #[inline]
-fn clamp(v: f64, lo: f64, hi: f64) -> f64 {
+pub(crate) fn clamp(v: f64, lo: f64, hi: f64) -> f64 {
     if v.is_nan() || v < lo {
         lo
     } else if v > hi {

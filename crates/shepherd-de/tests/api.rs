@@ -230,3 +230,127 @@ fn nan_evaluations_are_the_worst() {
     assert!(s.history.iter().all(|e| !e.objective.is_nan()));
     assert!((s.objective - 0.04).abs() < 1e-6, "{}", s.objective);
 }
+
+/// The sphere on [−5, 5]^3 with `guesses` caller-chosen initial guesses (`f(k)`), where a
+/// guess `None` writes garbage and then declines.
+struct Guessing<F> {
+    guesses: usize,
+    f: F,
+}
+
+impl<F: Fn(usize) -> Option<[f64; 3]>> Problem for Guessing<F> {
+    type Error = std::convert::Infallible;
+    fn dimension(&self) -> usize {
+        3
+    }
+    fn bounds(&self, _j: usize) -> (f64, f64) {
+        (-5.0, 5.0)
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Self::Error> {
+        Sphere(3).evaluate(x)
+    }
+    fn initial_guess(&self, k: usize, x: &mut [f64]) -> bool {
+        if k >= self.guesses {
+            return false;
+        }
+        match (self.f)(k) {
+            Some(g) => {
+                x.copy_from_slice(&g);
+                true
+            }
+            None => {
+                x.fill(1e9);
+                false
+            }
+        }
+    }
+}
+
+/// The vectors a run that stops after its initial population evaluates.
+fn initial_population<P: Problem + shepherd_de::MaybeSync>(problem: P, seed: u64) -> Vec<Vec<f64>> {
+    let rec = common::Recording::new(problem);
+    De::builder()
+        .population(10)
+        .unlimited_generations()
+        .max_evaluations(10)
+        .build()
+        .unwrap()
+        .solve(&rec, seed)
+        .unwrap();
+    rec.seen.into_inner().unwrap()
+}
+
+#[test]
+fn initial_guesses_replace_the_first_members_and_leave_the_rest_as_drawn() {
+    let plain = initial_population(Sphere(3), 7);
+    let guessed = initial_population(
+        Guessing {
+            guesses: 2,
+            f: |k| Some([k as f64, 1.0, -1.0]),
+        },
+        7,
+    );
+    assert_eq!(guessed.len(), 10);
+    assert_eq!(guessed[0], vec![0.0, 1.0, -1.0]);
+    assert_eq!(guessed[1], vec![1.0, 1.0, -1.0]);
+    assert_eq!(
+        guessed[2..],
+        plain[2..],
+        "the uniform draws do not depend on the guesses"
+    );
+    assert_ne!(plain[0], guessed[0]);
+}
+
+#[test]
+fn initial_guesses_are_clamped_and_a_declined_guess_leaves_no_trace() {
+    let plain = initial_population(Sphere(3), 3);
+    let guessed = initial_population(
+        Guessing {
+            guesses: 3,
+            f: |k| (k == 0).then_some([9.0, f64::NAN, -7.0]),
+        },
+        3,
+    );
+    assert_eq!(
+        guessed[0],
+        vec![5.0, -5.0, -5.0],
+        "clamped; NaN → lower bound"
+    );
+    assert_eq!(
+        guessed[1..],
+        plain[1..],
+        "guess 1 declined after writing into its buffer"
+    );
+}
+
+#[test]
+fn more_guesses_than_members_fill_the_population_and_a_good_guess_is_the_best() {
+    let all = initial_population(
+        Guessing {
+            guesses: usize::MAX,
+            f: |k| Some([0.5 + k as f64 * 0.01, 0.0, 0.0]),
+        },
+        1,
+    );
+    assert_eq!(all.len(), 10);
+    assert!(all
+        .iter()
+        .enumerate()
+        .all(|(k, x)| x[0].to_bits() == (0.5 + k as f64 * 0.01).to_bits()));
+    let s = De::builder()
+        .population(10)
+        .unlimited_generations()
+        .max_evaluations(10)
+        .build()
+        .unwrap()
+        .solve(
+            &Guessing {
+                guesses: 1,
+                f: |_| Some([0.0; 3]),
+            },
+            1,
+        )
+        .unwrap();
+    assert_eq!(s.best, vec![0.0; 3]);
+    assert_eq!(s.objective.to_bits(), 0.0f64.to_bits());
+}

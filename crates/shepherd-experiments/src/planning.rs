@@ -435,9 +435,10 @@ mod tests {
             for r in row.feasible_ratios() {
                 assert!(r > 0.99, "{}: {r}", row.layout);
             }
-            if let Some((med, min, max)) = row.summary() {
-                assert!(min <= med && med <= max);
-            }
+            let (med, min, max) = row.summary().expect("feasible runs");
+            assert!(min <= med && med <= max);
+            // Issue 4's acceptance: median DE/exact within 3 % at the paper's budget.
+            assert!(med <= 1.03, "{}: median DE/exact {med}", row.layout);
         }
         let text = q.to_text();
         assert_eq!(text.lines().count(), 2 + 3);

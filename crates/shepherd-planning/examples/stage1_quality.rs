@@ -1,6 +1,7 @@
 //! DE quality on the policy's first stage-1 problem of each Table-2-like run (open 13-obstacle
 //! layout): DE length / exact optimum over 20 DE seeds, for a search box grown by `K`:
-//! `cargo run --release -p shepherd-planning --example stage1_quality -- N RUNS K [population generations]`.
+//! `cargo run --release -p shepherd-planning --example stage1_quality -- N RUNS K [population generations] [uniform]`
+//! (`uniform`: the DE's initial population all uniform, `InitialPaths::Uniform`).
 
 #[path = "../tests/common/layouts.rs"]
 mod layouts;
@@ -9,7 +10,8 @@ mod table2;
 
 use shepherd_flock::{Circle, Simulation, Vec2};
 use shepherd_planning::{
-    exact_shortest_path, plan_stage1, FieldBounds, PlannerConfig, Unswdst1Config, Unswdst1Policy,
+    exact_shortest_path, plan_stage1, FieldBounds, InitialPaths, PlannerConfig, Unswdst1Config,
+    Unswdst1Policy,
 };
 
 fn main() {
@@ -21,6 +23,9 @@ fn main() {
     let runs = a.get(1).copied().unwrap_or(10.0) as u64;
     let grow = a.get(2).copied().unwrap_or(0.0);
     let mut config = PlannerConfig::default();
+    if std::env::args().any(|a| a == "uniform") {
+        config.path.initial = InitialPaths::Uniform;
+    }
     if let (Some(&p), Some(&g)) = (a.get(3), a.get(4)) {
         config.population = p as usize;
         config.generations = g as usize;

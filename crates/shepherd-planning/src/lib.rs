@@ -38,6 +38,7 @@ mod bounds;
 mod error;
 mod exact;
 mod grid;
+mod initial;
 mod planner;
 mod policy;
 mod problem;
@@ -45,6 +46,7 @@ mod problem;
 pub use bounds::FieldBounds;
 pub use error::{ExactError, PlanError, ProblemError};
 pub use exact::{exact_shortest_path, ExactPath, PathPiece};
+pub use initial::InitialPaths;
 pub use planner::{plan, plan_stage1, plan_stage2, ExactComparison, PlanReport, PlannerConfig};
 pub use policy::{
     place_driving_point, DrivingPointRule, PlanStage, PolicyError, PolicyPlan, ResolvedSettings,

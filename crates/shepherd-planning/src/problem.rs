@@ -3,6 +3,7 @@
 use crate::bounds::FieldBounds;
 use crate::error::ProblemError;
 use crate::grid::{CircleGrid, Item};
+use crate::initial::InitialPaths;
 use shepherd_de::{Evaluation, Problem};
 use shepherd_geom::math::Vec2;
 #[cfg(doc)]
@@ -32,6 +33,9 @@ pub struct PathConfig {
     pub waypoints: usize,
     /// Number of samples `P` along the spline (the paper: 100).
     pub samples: usize,
+    /// The paths the DE's initial population starts from (default: the straight line and
+    /// four bends of it, then uniform; the paper: all uniform).
+    pub initial: InitialPaths,
 }
 
 impl Default for PathConfig {
@@ -39,6 +43,7 @@ impl Default for PathConfig {
         Self {
             waypoints: 3,
             samples: shepherd_geom::DEFAULT_SAMPLES,
+            initial: InitialPaths::default(),
         }
     }
 }
@@ -82,6 +87,7 @@ pub struct PathProblem {
     circles: Vec<Circle>,
     offset: f64,
     grid: CircleGrid,
+    initial: InitialPaths,
 }
 
 impl PathProblem {
@@ -137,6 +143,7 @@ impl PathProblem {
             circles: circles.to_vec(),
             offset,
             grid,
+            initial: config.initial,
         })
     }
 
@@ -322,6 +329,10 @@ impl Problem for PathProblem {
         } else {
             (self.bounds.min.y, self.bounds.max.y)
         }
+    }
+
+    fn initial_guess(&self, k: usize, x: &mut [f64]) -> bool {
+        self.initial.guess(k, self.start, self.target, x)
     }
 
     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Self::Error> {

@@ -39,7 +39,8 @@ fn same_seed_same_report() {
 /// of the exact optimum (numbers: `examples/ratio.rs`, README). Scenes 1 and 2 are *not*: the
 /// DE settles in a detour for many seeds (scene 1: gaps of 5–6 units between the inflated
 /// obstacles, median ratio ≈ 1.50; scene 2: bimodal, median ≈ 1.13 with the DE of commit
-/// 79f3b3f, ≈ 1.01 before its RNG change). They are checked for feasibility and `exact ≤ DE`
+/// 79f3b3f, ≈ 1.01 before its RNG change; with the straight-and-bends initial paths 1.44 and
+/// 1.13, scene 0 1.009). They are checked for feasibility and `exact ≤ DE`
 /// only, and reported as a finding, not hidden.
 #[test]
 fn stage2_de_is_within_3_percent_of_exact() {

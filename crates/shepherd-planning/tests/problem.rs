@@ -4,7 +4,7 @@ use proptest::prelude::*;
 use shepherd_de::Problem;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::{polyline_length, Circle};
-use shepherd_planning::{FieldBounds, PathConfig, PathProblem, ProblemError};
+use shepherd_planning::{FieldBounds, InitialPaths, PathConfig, PathProblem, ProblemError};
 
 fn v(x: f64, y: f64) -> Vec2 {
     Vec2::new(x, y)
@@ -94,6 +94,7 @@ fn stage1_and_stage2_violation_by_hand() {
     let cfg = PathConfig {
         waypoints: 3,
         samples: 101,
+        ..PathConfig::default()
     };
     let x = [25.0, 50.0, 50.0, 50.0, 75.0, 50.0];
     let c = Circle::new(v(50.0, 53.0), 5.0);
@@ -169,7 +170,8 @@ fn construction_errors() {
             FIELD,
             PathConfig {
                 waypoints: 0,
-                samples: 100
+                samples: 100,
+                ..PathConfig::default()
             }
         ),
         Err(ProblemError::NoWaypoints)
@@ -183,7 +185,8 @@ fn construction_errors() {
             FIELD,
             PathConfig {
                 waypoints: 3,
-                samples: 1
+                samples: 1,
+                ..PathConfig::default()
             }
         ),
         Err(ProblemError::Samples { got: 1, .. })
@@ -197,7 +200,8 @@ fn construction_errors() {
             FIELD,
             PathConfig {
                 waypoints: 3,
-                samples: 100_000
+                samples: 100_000,
+                ..PathConfig::default()
             }
         ),
         Err(ProblemError::Samples { .. })
@@ -255,7 +259,7 @@ proptest! {
         samples in prop_oneof![Just(100usize), 2usize..300],
     ) {
         let (s, t) = (v(s.0, s.1), v(t.0, t.1));
-        let p = PathProblem::new(s, t, &circles, offset, FIELD, PathConfig { waypoints: 3, samples }).unwrap();
+        let p = PathProblem::new(s, t, &circles, offset, FIELD, PathConfig { waypoints: 3, samples, ..PathConfig::default() }).unwrap();
         let e = p.evaluate(&x).unwrap();
         let pts = p.sample(&x).unwrap();
         let brute = brute_violation(&pts, &circles, offset);
@@ -278,5 +282,46 @@ proptest! {
         let e = p.evaluate(&x).unwrap();
         let pts = p.sample(&x).unwrap();
         prop_assert_eq!(e.violation == 0.0, clears_all(&pts, &[c], offset));
+    }
+}
+
+#[test]
+fn initial_paths_reach_the_de_as_guesses() {
+    let (s, t) = (v(10.0, 10.0), v(90.0, 70.0));
+    let uniform = PathConfig {
+        initial: InitialPaths::Uniform,
+        ..PathConfig::default()
+    };
+    let p = PathProblem::new(s, t, &[], 0.0, FIELD, uniform).unwrap();
+    assert!(!p.initial_guess(0, &mut [0.0; 6]));
+    let p = PathProblem::new(s, t, &[], 0.0, FIELD, PathConfig::default()).unwrap();
+    let mut x = [0.0; 6];
+    assert!(p.initial_guess(0, &mut x));
+    // Exact: the way-points are start + (target − start)·i/4 in binary-exact arithmetic.
+    assert_eq!(x.to_vec(), vec![30.0, 25.0, 50.0, 40.0, 70.0, 55.0]);
+    assert!(p.initial_guess(4, &mut x));
+    assert!(!p.initial_guess(5, &mut x));
+}
+
+proptest! {
+    /// The straight guess is the straight segment (length = distance), and every bend is a
+    /// longer path, whatever the endpoints and `D`.
+    #[test]
+    fn straight_guess_has_the_straight_length_and_bends_are_longer(
+        sx in 0.0..100.0f64, sy in 0.0..100.0f64, tx in 0.0..100.0f64, ty in 0.0..100.0f64,
+        d in 1usize..6,
+    ) {
+        let (s, t) = (v(sx, sy), v(tx, ty));
+        prop_assume!(s.distance(t) > 1.0);
+        let cfg = PathConfig { waypoints: d, ..PathConfig::default() };
+        let p = PathProblem::new(s, t, &[], 0.0, FieldBounds::square(1000.0), cfg).unwrap();
+        let mut x = vec![0.0; 2 * d];
+        prop_assert!(p.initial_guess(0, &mut x));
+        let straight = p.evaluate(&x).unwrap().objective;
+        prop_assert!((straight - s.distance(t)).abs() <= 1e-9 * s.distance(t));
+        for k in 1..5 {
+            prop_assert!(p.initial_guess(k, &mut x));
+            prop_assert!(p.evaluate(&x).unwrap().objective > straight);
+        }
     }
 }

@@ -104,4 +104,7 @@ impl<P: Problem> Problem for Recording<P> {
         self.seen.lock().unwrap().push(x.to_vec());
         self.inner.evaluate(x)
     }
+    fn initial_guess(&self, k: usize, x: &mut [f64]) -> bool {
+        self.inner.initial_guess(k, x)
+    }
 }

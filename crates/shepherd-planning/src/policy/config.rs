@@ -1,5 +1,6 @@
 //! The UNSWDST1 policy's settings (the `[planner]` section of a scenario) and their validation.
 
+use crate::initial::InitialPaths;
 use crate::planner::PlannerConfig;
 use crate::problem::{PathConfig, MAX_SAMPLES};
 use serde::{Deserialize, Serialize};
@@ -58,6 +59,10 @@ pub struct Unswdst1Config {
     pub waypoints: usize,
     /// Samples `P` along every spline (100).
     pub samples: usize,
+    /// The paths every plan's DE population starts from: `straight_and_bends` (default: the
+    /// straight line and four bends of it, the rest uniform) or `uniform` (the paper). See
+    /// [`InitialPaths`].
+    pub initial_paths: InitialPaths,
     /// Stage 1: the radius of every sheep's safety circle. `None`: the model's `r_s`
     /// (`sheep_dog_range`, 65), so a dog outside every circle disturbs no sheep. (The paper's
     /// figure says 60.)
@@ -139,6 +144,7 @@ impl Default for Unswdst1Config {
             generations: planner.generations,
             waypoints: planner.path.waypoints,
             samples: planner.path.samples,
+            initial_paths: planner.path.initial,
             safety_radius: None,
             driving_margin: 5.0,
             rotation_step_deg: 10.0,
@@ -192,6 +198,7 @@ impl Unswdst1Config {
             path: PathConfig {
                 waypoints: self.waypoints,
                 samples: self.samples,
+                initial: self.initial_paths,
             },
             exact: false,
         }
