@@ -356,6 +356,11 @@ fn stage1_replans_when_a_sheep_nears_the_path_or_the_dog_strays() {
 
 /// A policy in stage 2: the dog is put at the driving point, so it arrives at once.
 fn in_stage2() -> (Unswdst1Policy, World, ChaCha8Rng) {
+    in_stage2_with(Unswdst1Config::default())
+}
+
+/// [`in_stage2`] with the policy's settings `config`.
+fn in_stage2_with(config: Unswdst1Config) -> (Unswdst1Policy, World, ChaCha8Rng) {
     let mut w = World::new(gathered(Vec2::new(80.0, 80.0)), Vec2::ZERO, few_obstacles());
     let inflated: Vec<Circle> = w
         .obstacles
@@ -364,7 +369,7 @@ fn in_stage2() -> (Unswdst1Policy, World, ChaCha8Rng) {
         .collect();
     let pd = place_driving_point(&RULE, &w.sheep, Vec2::ZERO, &inflated, FIELD, Vec2::X).unwrap();
     w.dogs[0] = pd + Vec2::new(0.5, 0.0);
-    let mut p = policy();
+    let mut p = Unswdst1Policy::new(config, FIELD).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     p.decide(&w.view(), 0, &mut rng);
     assert_eq!(p.stage(), PlanStage::Stage1);
@@ -412,6 +417,16 @@ fn stage2_drives_toward_the_sub_goal_ahead_on_the_path() {
     assert!(cmd.target.unwrap().distance(expected) < 1e-9);
 }
 
+/// Two stage-2 decisions after `in_stage2`: at step 10 (within the 20-step replan interval, so
+/// no replan yet, checked) and at step 21.
+fn decide_at_10_then_21(p: &mut Unswdst1Policy, w: &mut World, rng: &mut ChaCha8Rng) {
+    w.step = 10;
+    p.decide(&w.view(), 0, rng);
+    assert_eq!(p.stats().stage2_plans, 1, "rate limit (20 steps)");
+    w.step = 21;
+    p.decide(&w.view(), 0, rng);
+}
+
 #[test]
 fn stage2_replans_when_the_flock_strays_and_when_the_path_is_blocked() {
     // Stray: the flock moved 30 sideways.
@@ -419,11 +434,7 @@ fn stage2_replans_when_the_flock_strays_and_when_the_path_is_blocked() {
     for s in &mut w.sheep {
         *s += Vec2::new(30.0, -30.0);
     }
-    w.step = 10;
-    p.decide(&w.view(), 0, &mut rng);
-    assert_eq!(p.stats().stage2_plans, 1, "rate limit (20 steps)");
-    w.step = 21;
-    p.decide(&w.view(), 0, &mut rng);
+    decide_at_10_then_21(&mut p, &mut w, &mut rng);
     assert_eq!((p.stats().stage2_plans, p.stats().replan_stray), (2, 1));
     assert_eq!(p.last_stage2_plan().unwrap().start, gcm(&w.sheep));
     // Blocked: an obstacle appears on the path ahead.
@@ -457,6 +468,66 @@ fn stage2_collects_a_stray_sheep() {
     let g = gcm(&w.sheep);
     let expected = shepherd_flock::collecting_point(w.sheep[8], g, 2.0);
     assert!(cmd.target.unwrap().distance(expected) < 1e-9);
+}
+
+#[test]
+fn stage2_goes_round_a_flock_it_is_in_front_of() {
+    let (mut p, mut w, mut rng) = in_stage2();
+    // Put the dog between the flock and the goal: its driving point is on the far side.
+    let g = gcm(&w.sheep);
+    w.dogs[0] = g - Vec2::new(20.0, 15.0);
+    w.step = 2;
+    let cmd = p.decide(&w.view(), 0, &mut rng);
+    assert_eq!(cmd.mode, DogMode::DrivingPath);
+    // On the circle of radius min(spread, f(9)) + 3·r_a round the GCM, 2·δ_s/radius round.
+    let radius = shepherd_flock::flock_spread(&w.sheep, g) + 6.0;
+    let t = cmd.target.unwrap();
+    assert!((t.distance(g) - radius).abs() < 1e-9, "{}", t.distance(g));
+    let from = w.dogs[0] - g;
+    let turned = from.perp_dot(t - g).atan2(from.dot(t - g)).abs();
+    assert!((turned - 3.0 / radius).abs() < 1e-9, "{turned}");
+    // Straight through with the option off.
+    let (mut q, mut w2, mut rng2) = in_stage2_with(Unswdst1Config {
+        stage2_go_around: false,
+        ..Unswdst1Config::default()
+    });
+    w2.dogs[0] = g - Vec2::new(20.0, 15.0);
+    w2.step = 2;
+    let straight = q.decide(&w2.view(), 0, &mut rng2).target.unwrap();
+    assert!(
+        straight.distance(g) < radius,
+        "the driving point is r_a·√N = 6 behind the GCM"
+    );
+}
+
+#[test]
+fn stage2_replans_when_the_flock_draws_together() {
+    let (mut p, mut w, mut rng) = in_stage2();
+    let planned = p.last_stage2_plan().unwrap().radius; // spread 4.24 + 5
+    let g = gcm(&w.sheep);
+    for s in &mut w.sheep {
+        *s = g + (*s - g) * 0.3; // spread 1.27: wanted 6.27 < 0.75 × 9.24
+    }
+    decide_at_10_then_21(&mut p, &mut w, &mut rng);
+    assert_eq!((p.stats().stage2_plans, p.stats().replan_shrunk), (2, 1));
+    assert!(p.last_stage2_plan().unwrap().radius < 0.75 * planned);
+    // Off (0): the same shrink does not replan.
+    let (mut p, mut w, mut rng) = in_stage2_with(Unswdst1Config {
+        stage2_shrink_replan: 0.0,
+        ..Unswdst1Config::default()
+    });
+    for s in &mut w.sheep {
+        *s = g + (*s - g) * 0.3;
+    }
+    decide_at_10_then_21(&mut p, &mut w, &mut rng);
+    assert_eq!((p.stats().stage2_plans, p.stats().replan_shrunk), (1, 0));
+    for bad in [1.0, -0.1, f64::NAN] {
+        let c = Unswdst1Config {
+            stage2_shrink_replan: bad,
+            ..Unswdst1Config::default()
+        };
+        assert!(c.validate().is_err(), "{bad}");
+    }
 }
 
 #[test]

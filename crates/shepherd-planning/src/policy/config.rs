@@ -134,6 +134,15 @@ pub struct Unswdst1Config {
     pub stray_min: f64,
     /// Stage 2: at least this many steps between two plans (20).
     pub stage2_replan_interval: u64,
+    /// Stage 2: when the dog's driving or collecting point is more than 90° round the flock
+    /// from the dog (seen from the GCM), the dog walks round the flock, on a circle of radius
+    /// `min(R_flock, f(N)) + 3·r_a`, instead of straight through it (true). `false`: straight,
+    /// as Strömbom's dog.
+    pub stage2_go_around: bool,
+    /// Stage 2: replan (at the replan interval) when the wanted flock radius has shrunk below
+    /// this fraction of the radius the path was planned with (0.75): a flock that drew together
+    /// while driven may fit through gaps its first plan went round. `0` = never.
+    pub stage2_shrink_replan: f64,
 }
 
 impl Default for Unswdst1Config {
@@ -163,6 +172,8 @@ impl Default for Unswdst1Config {
             lookahead_extra: 5.0,
             stray_min: 10.0,
             stage2_replan_interval: 20,
+            stage2_go_around: true,
+            stage2_shrink_replan: 0.75,
         }
     }
 }
@@ -283,6 +294,9 @@ impl Unswdst1Config {
         }
         if self.stage1_replan_interval == 0 {
             return Err(invalid("stage1_replan_interval", "must be at least 1"));
+        }
+        if !(0.0..1.0).contains(&self.stage2_shrink_replan) {
+            return Err(invalid("stage2_shrink_replan", "must be in [0, 1)"));
         }
         if self.stage2_replan_interval == 0 {
             return Err(invalid("stage2_replan_interval", "must be at least 1"));

@@ -1,6 +1,7 @@
 //! The UNSWDST1 herding policy: the paper's two-stage DE framework as a
 //! [`shepherd_flock::HerdingPolicy`].
 
+mod around;
 mod config;
 mod driving;
 
@@ -96,6 +97,9 @@ pub struct Unswdst1Stats {
     pub replan_stray: u64,
     /// Stage-2 replans because the path ahead was infeasible for the current flock radius.
     pub replan_infeasible: u64,
+    /// Stage-2 replans because the flock radius shrank below `stage2_shrink_replan` of the
+    /// radius the path was planned with.
+    pub replan_shrunk: u64,
     /// Stage-1 attempts given up because the dog was inside a sheep's safety circle.
     pub dog_in_safety_circle: u64,
     /// Stage-1 attempts given up because no driving point fitted.
@@ -197,6 +201,7 @@ enum Trigger {
     OffPath,
     Stray,
     Infeasible,
+    Shrunk,
 }
 
 /// The paper's UNSWDST1: UNSWDST with the two-stage DE path planner (paper, "Two-Phase
@@ -233,10 +238,13 @@ enum Trigger {
 /// `r_a·√N + lookahead_extra` (arc length) beyond the sample nearest to the GCM; once that is
 /// past the end, the sub-goal is the goal. If UNSWDST, computed toward the sub-goal, says a
 /// sheep must be collected, the dog heads for its collecting point; else for the Strömbom
-/// driving point toward the sub-goal. Replan (at most every `stage2_replan_interval` steps) when
-/// the GCM is farther than `max(R, stray_min)` from its nearest sample, or when a sample still
-/// ahead is within `r + R` of an obstacle for the current `R`. The policy never returns to
-/// stage 1.
+/// driving point toward the sub-goal; when that point is more than 90° round the flock from the
+/// dog, the dog walks round the flock instead of through it
+/// ([`Unswdst1Config::stage2_go_around`]). Replan (at most every `stage2_replan_interval` steps)
+/// when the GCM is farther than `max(R, stray_min)` from its nearest sample, when a sample still
+/// ahead is within `r + R` of an obstacle for the current `R`, or when the wanted radius has
+/// shrunk below [`Unswdst1Config::stage2_shrink_replan`] of the planned one. The policy never
+/// returns to stage 1.
 ///
 /// Every DE seed is drawn from the policy RNG stream the model passes in (`rng.random::<u64>()`),
 /// so a run seed fixes the trajectory; [`reset`](HerdingPolicy::reset) clears every state and
@@ -252,6 +260,8 @@ pub struct Unswdst1Policy {
     stage1_path: Option<Tracked>,
     last_stage1_attempt: Option<u64>,
     stage2_path: Option<Tracked>,
+    /// The flock radius the current stage-2 path was planned with.
+    stage2_radius: f64,
     last_stage2_attempt: Option<u64>,
     last_stage1: Option<PolicyPlan>,
     last_stage2: Option<PolicyPlan>,
@@ -300,6 +310,7 @@ impl Unswdst1Policy {
             stage1_path: None,
             last_stage1_attempt: None,
             stage2_path: None,
+            stage2_radius: 0.0,
             last_stage2_attempt: None,
             last_stage1: None,
             last_stage2: None,
@@ -539,6 +550,9 @@ impl Unswdst1Policy {
         if w.gcm.distance(p.samples[i]) > wanted.max(self.config.stray_min) {
             return Some(Trigger::Stray);
         }
+        if wanted < self.config.stage2_shrink_replan * self.stage2_radius {
+            return Some(Trigger::Shrunk);
+        }
         let ahead = &p.samples[i..];
         let blocked = w.obstacles.iter().filter(|o| o.radius > 0.0).any(|o| {
             let reach = o.radius + planned;
@@ -601,11 +615,13 @@ impl Unswdst1Policy {
             match trigger {
                 Some(Trigger::Stray) => self.stats.replan_stray += 1,
                 Some(Trigger::Infeasible) => self.stats.replan_infeasible += 1,
+                Some(Trigger::Shrunk) => self.stats.replan_shrunk += 1,
                 _ => {}
             }
             self.last_stage2_attempt = Some(w.step);
             if let Some(p) = self.make_stage2(w, r, rng) {
                 path = Some(p);
+                self.stage2_radius = r;
             }
         }
         let Some(mut p) = path else {
@@ -622,10 +638,20 @@ impl Unswdst1Policy {
             goal
         });
         self.stage2_path = Some(p);
-        match unswdst_collect_target(w.sheep, w.gcm, sub_goal, w.herd_radius()) {
-            Some(k) => DogCommand::go(w.collecting_point(k), DogMode::Collecting),
-            None => DogCommand::go(driving_point(w.gcm, sub_goal, r_a, n), DogMode::DrivingPath),
+        let (target, mode) = match unswdst_collect_target(w.sheep, w.gcm, sub_goal, w.herd_radius())
+        {
+            Some(k) => (w.collecting_point(k), DogMode::Collecting),
+            None => (driving_point(w.gcm, sub_goal, r_a, n), DogMode::DrivingPath),
+        };
+        if !self.config.stage2_go_around {
+            return DogCommand::go(target, mode);
         }
+        let radius = flock_spread(w.sheep, w.gcm).min(w.herd_radius()) + 3.0 * r_a;
+        let turn = 2.0 * w.params.dog_step / radius;
+        DogCommand::go(
+            around::around_flock(w.dogs[0], target, w.gcm, radius, turn),
+            mode,
+        )
     }
 }
 
@@ -651,6 +677,7 @@ impl HerdingPolicy for Unswdst1Policy {
         self.stage1_path = None;
         self.last_stage1_attempt = None;
         self.stage2_path = None;
+        self.stage2_radius = 0.0;
         self.last_stage2_attempt = None;
         self.last_stage1 = None;
         self.last_stage2 = None;
