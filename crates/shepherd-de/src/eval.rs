@@ -35,25 +35,55 @@ pub(crate) fn evaluate_batch<P: Problem + MaybeSync + ?Sized>(
 ) -> Result<(), P::Error> {
     #[cfg(feature = "rayon")]
     if parallel {
-        use rayon::prelude::*;
-        let d = problem.dimension();
-        let failure = out
-            .par_iter_mut()
-            .zip(xs.par_chunks_exact(d))
-            .enumerate()
-            .filter_map(|(i, (e, x))| match problem.evaluate(x) {
-                Ok(v) => {
-                    *e = v;
-                    None
-                }
-                Err(err) => Some((i, err)),
-            })
-            .min_by_key(|(i, _)| *i);
-        return match failure {
-            Some((_, err)) => Err(err),
-            None => Ok(()),
-        };
+        return parallel_rows(problem.dimension(), xs, out, |_, x| problem.evaluate(x));
     }
     let _ = parallel;
     problem.evaluate_population(xs, out)
+}
+
+/// Evaluates the rows of `xs` (trials) into `out` against their `incumbents`
+/// ([`Problem::evaluate_against`]); serial: one call of
+/// [`Problem::evaluate_population_against`]; parallel and error order as [`evaluate_batch`].
+pub(crate) fn evaluate_trials<P: Problem + MaybeSync + ?Sized>(
+    problem: &P,
+    xs: &[f64],
+    incumbents: &[Evaluation],
+    out: &mut [Evaluation],
+    parallel: bool,
+) -> Result<(), P::Error> {
+    #[cfg(feature = "rayon")]
+    if parallel {
+        return parallel_rows(problem.dimension(), xs, out, |i, x| {
+            problem.evaluate_against(x, &incumbents[i])
+        });
+    }
+    let _ = parallel;
+    problem.evaluate_population_against(xs, incumbents, out)
+}
+
+/// `out[i] = eval(i, row i of xs)` on the rayon pool; the error of the lowest failing row.
+#[cfg(feature = "rayon")]
+fn parallel_rows<E: Send>(
+    d: usize,
+    xs: &[f64],
+    out: &mut [Evaluation],
+    eval: impl Fn(usize, &[f64]) -> Result<Evaluation, E> + Sync,
+) -> Result<(), E> {
+    use rayon::prelude::*;
+    let failure = out
+        .par_iter_mut()
+        .zip(xs.par_chunks_exact(d))
+        .enumerate()
+        .filter_map(|(i, (e, x))| match eval(i, x) {
+            Ok(v) => {
+                *e = v;
+                None
+            }
+            Err(err) => Some((i, err)),
+        })
+        .min_by_key(|(i, _)| *i);
+    match failure {
+        Some((_, err)) => Err(err),
+        None => Ok(()),
+    }
 }

@@ -52,6 +52,44 @@ pub trait Problem {
         false
     }
 
+    /// Evaluates trial `x` for its contest against `incumbent`, the member it would replace.
+    ///
+    /// Returns the true evaluation of `x` — or, **only** when `x` is certainly strictly worse
+    /// than `incumbent` under the feasibility rules, any valid evaluation that is also strictly
+    /// worse (e.g. its objective with an infinite violation). The DE keeps the incumbent then
+    /// and never looks at the trial's evaluation again, so the result of a run is the same bit
+    /// for bit; what is saved is the rest of the work (a path problem that already knows its
+    /// length exceeds a feasible incumbent's need not compute its violation). The default
+    /// evaluates `x` in full.
+    fn evaluate_against(
+        &self,
+        x: &[f64],
+        incumbent: &Evaluation,
+    ) -> Result<Evaluation, Self::Error> {
+        let _ = incumbent;
+        self.evaluate(x)
+    }
+
+    /// [`Problem::evaluate_against`] for `out.len()` trials stored row-major in `population`
+    /// and their incumbents; the serial DE evaluates every generation's trials with it (a
+    /// problem that batches [`Problem::evaluate_population`] should batch this one too).
+    fn evaluate_population_against(
+        &self,
+        population: &[f64],
+        incumbents: &[Evaluation],
+        out: &mut [Evaluation],
+    ) -> Result<(), Self::Error> {
+        let d = self.dimension();
+        for ((x, inc), e) in population
+            .chunks_exact(d)
+            .zip(incumbents)
+            .zip(out.iter_mut())
+        {
+            *e = self.evaluate_against(x, inc)?;
+        }
+        Ok(())
+    }
+
     /// Evaluates `out.len()` candidates stored row-major in `population`
     /// (`population.len() == out.len() * dimension()`).
     fn evaluate_population(

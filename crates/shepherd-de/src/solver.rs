@@ -10,7 +10,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::{ConfigErrorKind, SolveError};
-use crate::eval::{evaluate_batch, MaybeSync};
+use crate::eval::{evaluate_batch, evaluate_trials, MaybeSync};
 use crate::memory::{finish_xi, normalise, shade_delta, xi_terms, Memory};
 use crate::rng;
 use crate::selection::{rank_key, select, Outcome};
@@ -189,8 +189,14 @@ impl De {
             let n = self
                 .max_evaluations
                 .map_or(np, |m| (m - evaluations).min(np));
-            evaluate_batch(problem, &trials[..n * d], &mut trial_evals[..n], parallel)
-                .map_err(SolveError::evaluation)?;
+            evaluate_trials(
+                problem,
+                &trials[..n * d],
+                &evals[..n],
+                &mut trial_evals[..n],
+                parallel,
+            )
+            .map_err(SolveError::evaluation)?;
             evaluations += n;
 
             // (4) selection.

@@ -36,6 +36,38 @@ impl Problem for Constrained {
     }
 }
 
+/// [`Constrained`] answering a trial that loses to its incumbent with a deliberately wrong (but
+/// still losing) evaluation, as `Problem::evaluate_against` allows.
+struct Lazy(Constrained);
+
+impl Problem for Lazy {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        self.0.dimension()
+    }
+    fn bounds(&self, j: usize) -> (f64, f64) {
+        self.0.bounds(j)
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Infallible> {
+        self.0.evaluate(x)
+    }
+    fn evaluate_against(
+        &self,
+        x: &[f64],
+        incumbent: &Evaluation,
+    ) -> Result<Evaluation, Infallible> {
+        let e = self.0.evaluate(x)?;
+        Ok(if feasibility_cmp(&e, incumbent) == Ordering::Greater {
+            Evaluation {
+                objective: -1e300,
+                violation: f64::INFINITY,
+            }
+        } else {
+            e
+        })
+    }
+}
+
 fn problem() -> impl Strategy<Value = Constrained> {
     (1usize..6)
         .prop_flat_map(|d| {
@@ -131,6 +163,15 @@ proptest! {
         prop_assert_eq!(last.violation.to_bits(), s.violation.to_bits());
     }
 
+    /// The DE only uses a trial's evaluation when the trial does not lose to its incumbent,
+    /// so answering losers with any losing evaluation changes nothing.
+    #[test]
+    fn losing_trials_may_be_answered_lazily(p in problem(), de in config(), seed: u64) {
+        let exact = de.solve(&p, seed).unwrap();
+        let lazy = de.solve(&Lazy(p), seed).unwrap();
+        assert_bit_identical(&exact, &lazy);
+    }
+
     #[test]
     fn same_seed_same_result_bit_for_bit(p in problem(), de in config(), seed: u64) {
         let a = de.solve(&p, seed).unwrap();
@@ -160,17 +201,16 @@ proptest! {
     #[test]
     fn serial_equals_parallel_bit_for_bit(p in problem(), de in config(), seed: u64) {
         let serial = de.solve(&p, seed).unwrap();
-        let parallel = De::builder()
+        let twin = De::builder()
             .population(de.population())
             .max_generations(de.max_generations().unwrap())
             .strategy(de.strategy())
             .control(de.control())
             .parallel(true)
             .build()
-            .unwrap()
-            .solve(&p, seed)
             .unwrap();
-        assert_bit_identical(&serial, &parallel);
+        assert_bit_identical(&serial, &twin.solve(&p, seed).unwrap());
+        assert_bit_identical(&serial, &twin.solve(&Lazy(p), seed).unwrap());
     }
 }
 

@@ -266,8 +266,11 @@ impl PathProblem {
     /// [`violation_of`](Self::violation_of) with the polyline's segment lengths already
     /// computed (`seg[i] = |samples[i + 1] − samples[i]|`, the same bits as the distances
     /// `violation_of` computes: `a − b` is exactly `−(b − a)`).
+    ///
+    /// Stops as soon as the partial sum exceeds `limit` (every term is ≥ 0, so the total would
+    /// too) and returns that partial sum; `limit = ∞` computes the whole sum.
     #[inline]
-    fn violation_with_segments(&self, samples: &[Vec2], seg: &[f64]) -> f64 {
+    fn violation_with_segments(&self, samples: &[Vec2], seg: &[f64], limit: f64) -> f64 {
         let mut psi = 0.0;
         for (i, &p) in samples.iter().enumerate() {
             let cand = self.grid.candidates(p);
@@ -285,6 +288,9 @@ impl PathProblem {
                 let before = if i > 0 { seg[i - 1] } else { 0.0 };
                 let after = seg.get(i).copied().unwrap_or(0.0);
                 psi += (t * 0.5 * (before + after)).max(f64::MIN_POSITIVE);
+                if psi > limit {
+                    return psi;
+                }
             }
         }
         psi
@@ -293,12 +299,23 @@ impl PathProblem {
     /// Samples `x` into `buf`, computes the segment lengths once into `seg` (summed in order
     /// for the length, as [`polyline_length`]; reused as the violation's arc-length weights),
     /// then the violation.
+    ///
+    /// Against an `incumbent` ([`Problem::evaluate_against`]'s contract: a trial that certainly
+    /// loses may get any evaluation that loses too), the work stops once the trial is known to
+    /// lose: a feasible incumbent beats any longer path (the violation is then not computed and
+    /// reported as infinite) and any path with a violating sample (the violation stops at the
+    /// first one); an infeasible incumbent beats any path whose partial violation already
+    /// exceeds its own.
     fn evaluate_in(
         &self,
         x: &[f64],
         buf: &mut [Vec2],
         seg: &mut [f64],
+        incumbent: Option<&Evaluation>,
     ) -> Result<Evaluation, PathError> {
+        // An invalid incumbent (NaN, negative violation) loses to every valid trial, whose
+        // evaluation must then be exact: no cut.
+        let incumbent = incumbent.filter(|i| !i.objective.is_nan() && i.violation >= 0.0);
         let n = self.sampler.samples();
         let out = &mut buf[..n];
         self.sampler
@@ -308,11 +325,38 @@ impl PathProblem {
             *s = w[0].distance(w[1]);
         }
         let length: f64 = seg.iter().sum();
-        let violation = self.violation_with_segments(out, seg);
+        let limit = match incumbent {
+            Some(inc) if inc.is_feasible() => {
+                if length > inc.objective {
+                    return Ok(Evaluation {
+                        objective: length,
+                        violation: f64::INFINITY,
+                    });
+                }
+                0.0
+            }
+            Some(inc) => inc.violation,
+            None => f64::INFINITY,
+        };
+        let violation = self.violation_with_segments(out, seg, limit);
         Ok(Evaluation {
             objective: length,
             violation,
         })
+    }
+
+    /// [`evaluate_in`](Self::evaluate_in) on the per-thread scratch buffer (or a stack buffer).
+    fn evaluate_cut(
+        &self,
+        x: &[f64],
+        incumbent: Option<&Evaluation>,
+    ) -> Result<Evaluation, PathError> {
+        if self.sampler.samples() <= SMALL_SAMPLES {
+            SCRATCH.with_borrow_mut(|(buf, seg)| self.evaluate_in(x, buf, seg, incumbent))
+        } else {
+            let (buf, seg) = (&mut [Vec2::ZERO; MAX_SAMPLES], &mut [0.0; MAX_SAMPLES]);
+            self.evaluate_in(x, buf, seg, incumbent)
+        }
     }
 }
 
@@ -336,10 +380,16 @@ impl Problem for PathProblem {
     }
 
     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Self::Error> {
-        if self.sampler.samples() <= SMALL_SAMPLES {
-            SCRATCH.with_borrow_mut(|(buf, seg)| self.evaluate_in(x, buf, seg))
-        } else {
-            self.evaluate_in(x, &mut [Vec2::ZERO; MAX_SAMPLES], &mut [0.0; MAX_SAMPLES])
-        }
+        self.evaluate_cut(x, None)
+    }
+
+    /// Stops as soon as the trial is known to lose (see `evaluate_in`): the violation is ≈ 2/3
+    /// of an evaluation's work.
+    fn evaluate_against(
+        &self,
+        x: &[f64],
+        incumbent: &Evaluation,
+    ) -> Result<Evaluation, Self::Error> {
+        self.evaluate_cut(x, Some(incumbent))
     }
 }

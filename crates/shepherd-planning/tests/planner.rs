@@ -141,3 +141,56 @@ proptest! {
         }
     }
 }
+
+/// The problem without its `evaluate_against` (every trial evaluated in full).
+struct Plain<'a>(&'a PathProblem);
+
+impl shepherd_de::Problem for Plain<'_> {
+    type Error = shepherd_geom::PathError;
+    fn dimension(&self) -> usize {
+        self.0.dimension()
+    }
+    fn bounds(&self, j: usize) -> (f64, f64) {
+        self.0.bounds(j)
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<shepherd_de::Evaluation, Self::Error> {
+        self.0.evaluate(x)
+    }
+    fn initial_guess(&self, k: usize, x: &mut [f64]) -> bool {
+        self.0.initial_guess(k, x)
+    }
+}
+
+/// Stopping a losing trial's evaluation early changes no plan, bit for bit (stage 1 with 80
+/// sheep and stage 2 among 13 obstacles, paper budget).
+#[test]
+fn early_rejection_changes_no_plan() {
+    use shepherd_de::{De, Problem};
+    let sheep = sheep(80, 7);
+    let stage1 = PathProblem::stage1(
+        Vec2::ZERO,
+        driving_point(&sheep),
+        &sheep,
+        SAFETY_RADIUS,
+        &obstacles_13(),
+        FieldBounds::new(Vec2::splat(-70.0), Vec2::splat(270.0)),
+        PathConfig::default(),
+    )
+    .unwrap();
+    let (gcm, r) = STAGE2_SCENES[0];
+    let stage2 =
+        PathProblem::stage2(gcm, GOAL, &obstacles_13(), r, FIELD, PathConfig::default()).unwrap();
+    let de = De::builder().build().unwrap();
+    for (k, p) in [stage1, stage2].iter().enumerate() {
+        for seed in 0..3 {
+            let fast = de.solve(p, seed).unwrap();
+            let full = de.solve(&Plain(p), seed).unwrap();
+            assert_eq!(fast.best, full.best, "problem {k} seed {seed}");
+            assert_eq!(fast.objective.to_bits(), full.objective.to_bits());
+            assert_eq!(fast.history, full.history);
+            assert!(
+                p.evaluate(&fast.best).unwrap().violation.to_bits() == fast.violation.to_bits()
+            );
+        }
+    }
+}

@@ -1,10 +1,11 @@
 //! The path problem: layout, objective, violation (against a brute-force evaluation), errors.
 
 use proptest::prelude::*;
-use shepherd_de::Problem;
+use shepherd_de::{feasibility_cmp, Evaluation, Problem};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::{polyline_length, Circle};
 use shepherd_planning::{FieldBounds, InitialPaths, PathConfig, PathProblem, ProblemError};
+use std::cmp::Ordering;
 
 fn v(x: f64, y: f64) -> Vec2 {
     Vec2::new(x, y)
@@ -267,6 +268,28 @@ proptest! {
         prop_assert_eq!(e.violation == 0.0, clears_all(&pts, &circles, offset));
         prop_assert_eq!(e.objective.to_bits(), polyline_length(&pts).to_bits());
         prop_assert!(e.objective >= s.distance(t) - 1e-9);
+    }
+
+    /// `evaluate_against` is exact, or answers a trial that loses to the incumbent with an
+    /// evaluation that loses too (the contract of `shepherd_de::Problem::evaluate_against`).
+    #[test]
+    fn evaluate_against_is_exact_unless_the_trial_loses(
+        circles in arb_circles(),
+        offset in prop_oneof![Just(0.0), 0.0..20.0f64],
+        x in prop::collection::vec(0.0..100.0f64, 6),
+        objective in prop_oneof![Just(f64::NAN), 50.0..400.0f64],
+        violation in prop_oneof![Just(0.0), Just(-1.0), Just(f64::NAN), 0.0..5.0f64, 0.0..1e-3f64],
+    ) {
+        let p = PathProblem::new(v(5.0, 5.0), v(95.0, 90.0), &circles, offset, FIELD, PathConfig::default()).unwrap();
+        let incumbent = Evaluation { objective, violation };
+        let exact = p.evaluate(&x).unwrap();
+        let answer = p.evaluate_against(&x, &incumbent).unwrap();
+        let same = answer.objective.to_bits() == exact.objective.to_bits()
+            && answer.violation.to_bits() == exact.violation.to_bits();
+        if !same {
+            prop_assert_eq!(feasibility_cmp(&exact, &incumbent), Ordering::Greater);
+            prop_assert_eq!(feasibility_cmp(&answer, &incumbent), Ordering::Greater);
+        }
     }
 
     /// Samples right on, just inside and just outside a circle's reach.
