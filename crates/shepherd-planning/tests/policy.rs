@@ -13,8 +13,8 @@ use shepherd_flock::{
     Simulation, SuccessCriterion, Vec2, WorldView,
 };
 use shepherd_planning::{
-    place_driving_point, DrivingPointRule, FieldBounds, PlanStage, PolicyError, Stage1Pace,
-    Unswdst1Config, Unswdst1Policy,
+    place_driving_point, DrivingPointRule, FieldBounds, InitialPaths, PlanStage, PolicyError,
+    Stage1Pace, Unswdst1Config, Unswdst1Policy,
 };
 
 const FIELD: FieldBounds = layouts::FIELD;
@@ -598,6 +598,15 @@ fn config_from_toml_and_validation() {
     assert_eq!(c.planner().path.waypoints, 3);
     let empty: Unswdst1Config = toml::from_str("").unwrap();
     assert_eq!(empty, Unswdst1Config::default());
+    let new_keys: Unswdst1Config = toml::from_str(
+        "initial_paths = \"uniform\"\nstage2_go_around = false\nstage2_shrink_replan = 0.5\n",
+    )
+    .unwrap();
+    assert_eq!(new_keys.planner().path.initial, InitialPaths::Uniform);
+    assert!(!new_keys.stage2_go_around);
+    assert_eq!(new_keys.stage2_shrink_replan.to_bits(), 0.5f64.to_bits());
+    assert_eq!(empty.initial_paths, InitialPaths::StraightAndBends);
+    assert!(empty.stage2_go_around);
     assert!(toml::from_str::<Unswdst1Config>("populaton = 20\n").is_err());
     // Round trip (the `None`s are left out).
     let text = toml::to_string(&c).unwrap();
