@@ -7,8 +7,8 @@ use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use shepherd_experiments::{
-    plan_initial, prepare_output_dir, report_markdown, run_seed, run_tables, run_with_seed,
-    stage2_quality, table1_plan, table2_paced_plan, table2_plan, trajectory_csv, trajectory_svg,
+    plan_initial, planner_quality, prepare_output_dir, report_markdown, run_seed, run_tables,
+    run_with_seed, table1_plan, table2_paced_plan, table2_plan, trajectory_csv, trajectory_svg,
     write_atomic, write_figures, ReproTable, Scenario, TablePlan, Timings,
 };
 use shepherd_flock::Trajectory;
@@ -322,16 +322,21 @@ fn cmd_reproduce(table: Option<TableArg>, runs: Option<usize>, out: &Path) -> Re
         }
     }
     println!("{total} runs in {runs_s:.1} s on {threads} threads");
-    let quality = if matches!(table, Some(TableArg::Table2) | None) {
-        let t = Instant::now();
-        let q = stage2_quality(QUALITY_SEEDS).context("stage-2 planner quality")?;
-        println!("{}({:.1} s)\n", q.to_text(), t.elapsed().as_secs_f64());
-        write(&out.join("stage2_quality.md"), q.to_markdown())?;
-        written.push("stage2_quality.md".into());
-        Some(q)
-    } else {
-        None
-    };
+    let mut quality = Vec::new();
+    if matches!(table, Some(TableArg::Table2) | None) {
+        for (stage, file) in [
+            (PlanStage::Stage1, "stage1_quality.md"),
+            (PlanStage::Stage2, "stage2_quality.md"),
+        ] {
+            let t = Instant::now();
+            let q = planner_quality(stage, QUALITY_SEEDS)
+                .with_context(|| format!("{} table", file.trim_end_matches(".md")))?;
+            println!("{}({:.1} s)\n", q.to_text(), t.elapsed().as_secs_f64());
+            write(&out.join(file), q.to_markdown())?;
+            written.push(file.into());
+            quality.push(q);
+        }
+    }
     if table.is_none() {
         let t = Instant::now();
         let figures = write_figures(out, &tables)?;
@@ -344,7 +349,7 @@ fn cmd_reproduce(table: Option<TableArg>, runs: Option<usize>, out: &Path) -> Re
         };
         write(
             &out.join("report.md"),
-            report_markdown(&tables, quality.as_ref(), &figures, &timings),
+            report_markdown(&tables, &quality, &figures, &timings),
         )?;
         written.push("report.md".into());
         written.extend(figures.iter().map(|f| f.file.clone()));

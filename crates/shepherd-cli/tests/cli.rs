@@ -259,6 +259,7 @@ fn reproduce_everything_writes_the_report_and_figures() {
     assert!(stdout.contains("Stage-2 planner quality"), "{stdout}");
     assert!(report.contains("## Stage-2 planner quality") && report.contains("| 13 large |"));
     assert!(dir.join("stage2_quality.md").is_file());
+    assert!(dir.join("stage1_quality.md").is_file());
     let figures: Vec<String> = std::fs::read_dir(dir.join("figures"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())

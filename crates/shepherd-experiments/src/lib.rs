@@ -27,7 +27,8 @@ mod tables;
 pub use figures::{scenario_svg, trajectory_csv, trajectory_svg, view_box};
 pub use output::{prepare_output_dir, write_atomic, OutputError};
 pub use planning::{
-    plan_initial, stage2_quality, InitialPlan, PlannerQuality, QualityEntry, QualityRow,
+    plan_initial, planner_quality, stage2_quality, InitialPlan, PlannerQuality, QualityEntry,
+    QualityRow,
 };
 pub use report::{animation, report_markdown, table_chart, write_figures, Figure, Timings};
 pub use runner::{

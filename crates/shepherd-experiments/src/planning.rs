@@ -204,12 +204,13 @@ pub fn plan_initial(
     }
 }
 
-/// One seed of the stage-2 planner-quality table.
+/// One seed of a planner-quality table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct QualityEntry {
     /// The run seed (`run_seed(layout seed, i)`: run `i`'s initial state).
     pub seed: u64,
-    /// The flock radius the DE kept from the obstacles.
+    /// Stage 2: the flock radius the DE kept from the obstacles; stage 1: the radius of the
+    /// sheep's safety circles.
     pub radius: f64,
     /// The DE path's length.
     pub length: f64,
@@ -269,9 +270,11 @@ impl QualityRow {
     }
 }
 
-/// The stage-2 planner-quality table of Table 2's layouts ([`stage2_quality`]).
+/// A planner-quality table of Table 2's layouts ([`planner_quality`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerQuality {
+    /// Which stage's problems.
+    pub stage: PlanStage,
     /// Seeds per layout.
     pub seeds: usize,
     /// One row per layout, in [`crate::builtin::TABLE2_LAYOUTS`] order.
@@ -288,9 +291,13 @@ impl PlannerQuality {
                     |(a, b, c)| (format!("{a:.4}"), format!("{b:.4}"), format!("{c:.4}")),
                 );
                 let radius = r.entries.first().map_or(0.0, |e| e.radius);
+                let symbol = match self.stage {
+                    PlanStage::Stage1 => "r",
+                    PlanStage::Stage2 => "R",
+                };
                 [
                     r.layout.clone(),
-                    format!("{} (R = {radius:.2})", r.n),
+                    format!("{} ({symbol} = {radius:.2})", r.n),
                     med,
                     min,
                     max,
@@ -310,10 +317,22 @@ impl PlannerQuality {
     ];
 
     fn caption(&self) -> String {
+        let problem = match self.stage {
+            PlanStage::Stage1 => "Stage-1 planner quality on the initial state (the dog's start → the driving point UNSWDST1 places, every sheep a safety circle of radius r, obstacles inflated by the policy's clearance)",
+            PlanStage::Stage2 => "Stage-2 planner quality on the initial state (GCM of the spawned flock → goal, flock radius R as UNSWDST1 plans it)",
+        };
         format!(
-            "Stage-2 planner quality on the initial state (GCM of the spawned flock → goal, flock radius R as UNSWDST1 plans it), {} seeds per layout (run i's initial state), DE at its default budget (population 30, 150 generations, D = 3); ratios over the feasible DE results",
+            "{problem}, {} seeds per layout (run i's initial state), DE at its default budget (population 30, 150 generations, D = 3); ratios over the feasible DE results",
             self.seeds
         )
+    }
+
+    /// The table's title (`"Stage-1 planner quality"` or `"Stage-2 planner quality"`).
+    pub fn title(&self) -> &'static str {
+        match self.stage {
+            PlanStage::Stage1 => "Stage-1 planner quality",
+            PlanStage::Stage2 => "Stage-2 planner quality",
+        }
     }
 
     /// Plain text: a caption line and aligned columns.
@@ -358,13 +377,22 @@ impl PlannerQuality {
     }
 }
 
-/// The stage-2 planner quality on each Table 2 layout: for run seeds `0..seeds` of the layout
-/// file (its `n`, its `[planner]` settings), the stage-2 problem at the initial state
-/// ([`plan_initial`]) and its exact optimum. Parallel over rayon's pool, collected in order.
+/// [`planner_quality`] of stage 2 (the table issue 4's 3 % target is judged on).
+///
+/// # Errors
+/// As [`planner_quality`].
+pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
+    planner_quality(PlanStage::Stage2, seeds)
+}
+
+/// The planner quality of `stage` on each Table 2 layout: for run seeds `0..seeds` of the
+/// layout file (its `n`, its `[planner]` settings), the problem UNSWDST1 would solve at the
+/// initial state ([`plan_initial`]) and its exact optimum. Parallel over rayon's pool,
+/// collected in order.
 ///
 /// # Errors
 /// A layout does not load, or a plan fails.
-pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
+pub fn planner_quality(stage: PlanStage, seeds: usize) -> Result<PlannerQuality, ExperimentError> {
     use rayon::prelude::*;
     let mut rows = Vec::new();
     for (layout, _) in crate::builtin::TABLE2_LAYOUTS {
@@ -373,10 +401,14 @@ pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
             .into_par_iter()
             .map(|i| {
                 let seed = crate::runner::run_seed(s.seed, i);
-                let p = plan_initial(&s, PlanStage::Stage2, seed)?;
+                let p = plan_initial(&s, stage, seed)?;
+                let radius = match stage {
+                    PlanStage::Stage1 => p.circles.first().map_or(0.0, |c| c.radius),
+                    PlanStage::Stage2 => p.offset,
+                };
                 Ok(QualityEntry {
                     seed,
-                    radius: p.offset,
+                    radius,
                     length: p.report.length,
                     feasible: p.report.is_feasible(),
                     exact: p.exact.as_ref().ok().map(|e| e.length),
@@ -389,7 +421,7 @@ pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
             entries,
         });
     }
-    Ok(PlannerQuality { seeds, rows })
+    Ok(PlannerQuality { stage, seeds, rows })
 }
 
 #[cfg(test)]
@@ -445,6 +477,26 @@ mod tests {
         assert!(q.to_markdown().contains("| 13 large |"));
         // Deterministic.
         assert_eq!(stage2_quality(20).unwrap(), q);
+    }
+
+    #[test]
+    fn stage1_quality_has_every_seed_and_no_feasible_path_beats_the_optimum() {
+        let q = planner_quality(PlanStage::Stage1, 6).unwrap();
+        assert_eq!((q.stage, q.rows.len()), (PlanStage::Stage1, 3));
+        for row in &q.rows {
+            assert_eq!(row.entries.len(), 6, "{}", row.layout);
+            for e in &row.entries {
+                assert_eq!(e.radius.to_bits(), 65f64.to_bits(), "r_s");
+                assert!(e.exact.is_some(), "{}: seed {}", row.layout, e.seed);
+            }
+            for r in row.feasible_ratios() {
+                assert!(r > 0.99, "{}: {r}", row.layout);
+            }
+        }
+        assert!(q.to_text().starts_with("Stage-1 planner quality"));
+        assert!(q.to_markdown().contains("| 6 small | 20 (r = 65.00) |"));
+        assert_eq!(q.title(), "Stage-1 planner quality");
+        assert_eq!(planner_quality(PlanStage::Stage1, 6).unwrap(), q);
     }
 
     #[test]

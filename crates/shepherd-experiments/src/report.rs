@@ -305,11 +305,11 @@ pub fn write_figures(out: &Path, tables: &[ReproTable]) -> Result<Vec<Figure>, E
     Ok(figs)
 }
 
-/// `report.md`: both tables beside the paper's, the comparison in numbers, the stage-2
-/// planner-quality table (when given), the timings, the decisions that matter, and the figures.
+/// `report.md`: both tables beside the paper's, the comparison in numbers, the planner-quality
+/// tables given (stage 1, stage 2), the timings, the decisions that matter, and the figures.
 pub fn report_markdown(
     tables: &[ReproTable],
-    quality: Option<&PlannerQuality>,
+    quality: &[PlannerQuality],
     figures: &[Figure],
     timings: &Timings,
 ) -> String {
@@ -364,8 +364,8 @@ pub fn report_markdown(
         }
         s.push('\n');
     }
-    if let Some(q) = quality {
-        let _ = writeln!(s, "## Stage-2 planner quality\n");
+    for q in quality {
+        let _ = writeln!(s, "## {}\n", q.title());
         s.push_str(&q.to_markdown());
         s.push('\n');
     }
