@@ -298,6 +298,31 @@ fn planned_stage1() -> (Unswdst1Policy, World, ChaCha8Rng) {
 }
 
 #[test]
+fn stage1_restarts_follow_the_best_of_several_de_runs() {
+    let (one, w, _) = planned_stage1();
+    let config = Unswdst1Config {
+        stage1_restarts: 4,
+        ..Unswdst1Config::default()
+    };
+    let mut p = Unswdst1Policy::new(config, FIELD).unwrap();
+    p.decide(&w.view(), 0, &mut ChaCha8Rng::seed_from_u64(5));
+    assert_eq!(p.stats().stage1_plans, 4);
+    let (a, b) = (
+        one.last_stage1_plan().unwrap(),
+        p.last_stage1_plan().unwrap(),
+    );
+    // The first of the four seeds is the single run's seed (the same stream), so the best of
+    // four is at least as short.
+    assert!(b.is_feasible());
+    assert!(b.length() <= a.length(), "{} > {}", b.length(), a.length());
+    let bad = Unswdst1Config {
+        stage1_restarts: 0,
+        ..Unswdst1Config::default()
+    };
+    assert!(bad.validate().is_err());
+}
+
+#[test]
 fn stage1_replans_when_the_end_is_no_longer_valid() {
     let (mut p, mut w, mut rng) = planned_stage1();
     let end = p.last_stage1_plan().unwrap().target;

@@ -63,6 +63,10 @@ pub struct Unswdst1Config {
     /// straight line and four bends of it, the rest uniform) or `uniform` (the paper). See
     /// [`InitialPaths`].
     pub initial_paths: InitialPaths,
+    /// Stage 1: independent DE runs per plan, the best (feasibility order) followed (1: the
+    /// paper's one run). More runs pick the shorter way round the flock more often where
+    /// obstacles ring it (README, "Stage-1 restarts").
+    pub stage1_restarts: usize,
     /// Stage 1: the radius of every sheep's safety circle. `None`: the model's `r_s`
     /// (`sheep_dog_range`, 65), so a dog outside every circle disturbs no sheep. (The paper's
     /// figure says 60.)
@@ -154,6 +158,7 @@ impl Default for Unswdst1Config {
             waypoints: planner.path.waypoints,
             samples: planner.path.samples,
             initial_paths: planner.path.initial,
+            stage1_restarts: 1,
             safety_radius: None,
             driving_margin: 5.0,
             rotation_step_deg: 10.0,
@@ -291,6 +296,9 @@ impl Unswdst1Config {
             if !(0.0..=180.0).contains(&a) {
                 return Err(invalid("stage1_exit_angle_deg", "must be in [0, 180]"));
             }
+        }
+        if self.stage1_restarts == 0 {
+            return Err(invalid("stage1_restarts", "must be at least 1"));
         }
         if self.stage1_replan_interval == 0 {
             return Err(invalid("stage1_replan_interval", "must be at least 1"));

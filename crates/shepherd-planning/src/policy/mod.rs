@@ -11,6 +11,7 @@ pub use driving::{place_driving_point, DrivingPointRule};
 use crate::bounds::FieldBounds;
 use crate::planner::{plan_stage1, plan_stage2, PlanReport, PlannerConfig};
 use rand::Rng;
+use shepherd_de::{feasibility_cmp, Evaluation};
 use shepherd_flock::{
     driving_point, flock_spread, unswdst_collect_target, ChaCha8Rng, DogCommand, DogMode, Field,
     HerdingPolicy, WorldView,
@@ -77,7 +78,7 @@ impl PolicyPlan {
 /// Counters of one run (cleared by [`HerdingPolicy::reset`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Unswdst1Stats {
-    /// Stage-1 DE runs (a retry with the plain obstacles counts as one more).
+    /// Stage-1 DE runs (each of `stage1_restarts`, and a retry with the plain obstacles, counts).
     pub stage1_plans: u64,
     /// Stage-2 DE runs.
     pub stage2_plans: u64,
@@ -190,6 +191,14 @@ impl Tracked {
         let (c0, c1) = (self.cum[j - 1], self.cum[j]);
         let t = if c1 > c0 { (s - c0) / (c1 - c0) } else { 0.0 };
         Some(self.samples[j - 1].lerp(self.samples[j], t))
+    }
+}
+
+/// A plan's result as the DE's evaluation, for the feasibility order.
+fn evaluation(report: &PlanReport) -> Evaluation {
+    Evaluation {
+        objective: report.length,
+        violation: report.violation,
     }
 }
 
@@ -509,16 +518,29 @@ impl Unswdst1Policy {
             attempts.push(solid(w.obstacles));
         }
         for obstacles in attempts {
-            let seed = rng.random::<u64>();
-            let report =
-                match plan_stage1(dog, pd, w.sheep, r, &obstacles, bounds, &self.planner, seed) {
-                    Ok(report) => report,
-                    Err(_) => {
-                        self.stats.plan_errors += 1;
-                        return None;
-                    }
-                };
-            self.stats.stage1_plans += 1;
+            // `stage1_restarts` independent DE runs; the best under the feasibility order
+            // (feasible first, then shorter, then less violation) is followed.
+            let mut best: Option<(u64, PlanReport)> = None;
+            for _ in 0..self.config.stage1_restarts {
+                let seed = rng.random::<u64>();
+                let report =
+                    match plan_stage1(dog, pd, w.sheep, r, &obstacles, bounds, &self.planner, seed)
+                    {
+                        Ok(report) => report,
+                        Err(_) => {
+                            self.stats.plan_errors += 1;
+                            return None;
+                        }
+                    };
+                self.stats.stage1_plans += 1;
+                let better = best.as_ref().is_none_or(|(_, b)| {
+                    feasibility_cmp(&evaluation(&report), &evaluation(b)).is_lt()
+                });
+                if better {
+                    best = Some((seed, report));
+                }
+            }
+            let (seed, report) = best?;
             let feasible = report.is_feasible();
             let samples = report.samples.clone();
             self.last_stage1 = Some(PolicyPlan {
