@@ -8,8 +8,8 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::SeedableRng;
 use shepherd::flock::{
-    spawn_uniform, ChaCha8Rng, Circle, Field, Goal, ModelParams, NoRecorder, Setup, Simulation,
-    SuccessCriterion, UnswdstPolicy, Vec2,
+    default_step_cap, spawn_uniform, ChaCha8Rng, Circle, Field, Goal, ModelParams, NoRecorder,
+    Setup, Simulation, SuccessCriterion, UnswdstPolicy, Vec2,
 };
 
 fn setup(n: usize) -> Setup {
@@ -38,7 +38,7 @@ fn setup(n: usize) -> Setup {
         goal: Goal {
             region: Circle::new(Vec2::ZERO, 15.0),
             criterion: SuccessCriterion::AllSheep,
-            max_steps: 630 + 20 * n as u64,
+            max_steps: default_step_cap(n),
         },
     }
 }

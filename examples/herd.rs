@@ -4,8 +4,8 @@
 
 use rand::SeedableRng;
 use shepherd::flock::{
-    spawn_uniform, ChaCha8Rng, Circle, Field, Goal, HerdingPolicy, ModelParams, NoRecorder, Setup,
-    Simulation, StrombomPolicy, SuccessCriterion, UnswdstPolicy, Vec2,
+    default_step_cap, spawn_uniform, ChaCha8Rng, Circle, Field, Goal, HerdingPolicy, ModelParams,
+    NoRecorder, Setup, Simulation, StrombomPolicy, SuccessCriterion, UnswdstPolicy, Vec2,
 };
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -34,7 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         goal: Goal {
             region: Circle::new(Vec2::splat(40.0), 15.0),
             criterion: SuccessCriterion::AllSheep,
-            max_steps: 630 + 20 * n as u64,
+            max_steps: default_step_cap(n),
         },
     };
     let policies: [&mut dyn HerdingPolicy; 2] = [&mut StrombomPolicy, &mut UnswdstPolicy];

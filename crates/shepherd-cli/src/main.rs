@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use shepherd_experiments::{
     plan_initial, planner_quality, prepare_output_dir, report_markdown, run_seed, run_tables,
     run_with_seed, table1_plan, table2_paced_plan, table2_plan, trajectory_csv, trajectory_svg,
-    write_atomic, write_figures, ReproTable, Scenario, TablePlan, Timings,
+    write_atomic, write_figures, Scenario, TablePlan, Timings,
 };
 use shepherd_flock::Trajectory;
 use shepherd_planning::PlanStage;
@@ -275,20 +275,7 @@ fn progress_bar(total: usize) -> ProgressBar {
     bar
 }
 
-fn write_table(out: &Path, table: &ReproTable) -> Result<()> {
-    write(&out.join(format!("{}.md", table.id)), table.to_markdown())?;
-    write(
-        &out.join(format!("{}.json", table.id)),
-        table.to_json() + "\n",
-    )?;
-    write(
-        &out.join(format!("{}_runs.csv", table.id)),
-        table.runs_csv(),
-    )?;
-    Ok(())
-}
-
-/// Seeds per layout of the stage-2 planner-quality table.
+/// Seeds per layout of the planner-quality tables (both stages).
 const QUALITY_SEEDS: usize = 20;
 
 fn cmd_reproduce(table: Option<TableArg>, runs: Option<usize>, out: &Path) -> Result<()> {
@@ -308,17 +295,20 @@ fn cmd_reproduce(table: Option<TableArg>, runs: Option<usize>, out: &Path) -> Re
     let total: usize = plans.iter().map(TablePlan::total_runs).sum();
     let bar = progress_bar(total);
     let start = Instant::now();
-    let t = start;
     let tables = run_tables(plans, &|| bar.inc(1)).context("running the tables")?;
     bar.finish_and_clear();
-    let runs_s = t.elapsed().as_secs_f64();
+    let runs_s = start.elapsed().as_secs_f64();
     let threads = rayon::current_num_threads();
     let mut written = Vec::new();
     for table in &tables {
         println!("{}", table.to_text());
-        write_table(out, table)?;
-        for ext in [".md", ".json", "_runs.csv"] {
-            written.push(format!("{}{ext}", table.id));
+        for (file, contents) in [
+            (format!("{}.md", table.id), table.to_markdown()),
+            (format!("{}.json", table.id), table.to_json() + "\n"),
+            (format!("{}_runs.csv", table.id), table.runs_csv()),
+        ] {
+            write(&out.join(&file), contents)?;
+            written.push(file);
         }
     }
     println!("{total} runs in {runs_s:.1} s on {threads} threads");

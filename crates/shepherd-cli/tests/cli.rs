@@ -10,6 +10,13 @@ fn shepherd(args: &[&str]) -> Output {
         .expect("run shepherd")
 }
 
+/// Runs shepherd, requires success, and returns its stdout.
+fn shepherd_ok(args: &[&str]) -> String {
+    let out = shepherd(args);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    text(&out.stdout)
+}
+
 fn data(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
@@ -28,9 +35,7 @@ fn text(b: &[u8]) -> String {
 
 #[test]
 fn validate_accepts_a_good_file() {
-    let out = shepherd(&["validate", data("good.toml").to_str().unwrap()]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let stdout = text(&out.stdout);
+    let stdout = shepherd_ok(&["validate", data("good.toml").to_str().unwrap()]);
     assert!(stdout.starts_with("ok: "), "{stdout}");
     assert!(
         stdout.contains("N = 5") && stdout.contains("step cap 600"),
@@ -92,16 +97,16 @@ fn missing_file_is_one_line_and_nonzero() {
 #[test]
 fn run_writes_its_three_files() {
     let dir = scratch("run");
-    let out = shepherd(&[
+    let good = data("good.toml");
+    let args = [
         "run",
-        data("good.toml").to_str().unwrap(),
+        good.to_str().unwrap(),
         "--seed",
         "3",
         "--out",
         dir.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let stdout = text(&out.stdout);
+    ];
+    let stdout = shepherd_ok(&args);
     assert_eq!(stdout.trim_end().lines().count(), 1, "{stdout}");
     assert!(stdout.contains("seed 3"), "{stdout}");
     let summary: serde_json::Value =
@@ -116,14 +121,7 @@ fn run_writes_its_three_files() {
     let svg = std::fs::read_to_string(dir.join("field.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() >= 6);
     // Same seed, same run.
-    let again = shepherd(&[
-        "run",
-        data("good.toml").to_str().unwrap(),
-        "--seed",
-        "3",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
+    let again = shepherd(&args);
     assert!(again.status.success());
     assert_eq!(
         std::fs::read_to_string(dir.join("trajectory.csv")).unwrap(),
@@ -137,15 +135,11 @@ fn unwritable_out_dir_fails_before_any_work() {
     let blocker = scratch("blocked");
     std::fs::write(&blocker, b"a file, not a directory").unwrap();
     let out_dir = blocker.join("sub");
-    for args in [
-        vec![
-            "run",
-            data("good.toml").to_str().unwrap().to_owned().leak(),
-            "--out",
-        ],
+    let good = data("good.toml");
+    for mut args in [
+        vec!["run", good.to_str().unwrap(), "--out"],
         vec!["reproduce", "table1", "--out"],
     ] {
-        let mut args: Vec<&str> = args;
         args.push(out_dir.to_str().unwrap());
         let t = std::time::Instant::now();
         let out = shepherd(&args);
@@ -163,7 +157,7 @@ fn unwritable_out_dir_fails_before_any_work() {
 #[test]
 fn reproduce_table1_with_few_runs_writes_its_files() {
     let dir = scratch("repro");
-    let out = shepherd(&[
+    let stdout = shepherd_ok(&[
         "reproduce",
         "table1",
         "--runs",
@@ -171,8 +165,6 @@ fn reproduce_table1_with_few_runs_writes_its_files() {
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let stdout = text(&out.stdout);
     assert!(
         stdout.contains("Table 1") && stdout.contains("410.40"),
         "{stdout}"
@@ -201,7 +193,7 @@ fn plan_prints_the_comparison_and_writes_an_svg() {
         "/../../configs/table2-6-small.toml"
     );
     for stage in ["1", "2"] {
-        let out = shepherd(&[
+        let stdout = shepherd_ok(&[
             "plan",
             config,
             "--stage",
@@ -211,8 +203,6 @@ fn plan_prints_the_comparison_and_writes_an_svg() {
             "--out",
             dir.to_str().unwrap(),
         ]);
-        assert!(out.status.success(), "{}", text(&out.stderr));
-        let stdout = text(&out.stdout);
         assert!(
             stdout.contains(&format!("stage {stage} (seed 4)")),
             "{stdout}"
@@ -244,9 +234,7 @@ fn plan_prints_the_comparison_and_writes_an_svg() {
 #[test]
 fn reproduce_everything_writes_the_report_and_figures() {
     let dir = scratch("all");
-    let out = shepherd(&["reproduce", "--runs", "1", "--out", dir.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let stdout = text(&out.stdout);
+    let stdout = shepherd_ok(&["reproduce", "--runs", "1", "--out", dir.to_str().unwrap()]);
     assert!(
         stdout.contains("Table 1") && stdout.contains("Table 2"),
         "{stdout}"

@@ -11,8 +11,9 @@ mod support;
 
 fn overhead(c: &mut Criterion) {
     let de = support::paper_de();
+    let trials = de.population() * de.max_generations().expect("a generation limit");
     let mut group = c.benchmark_group("de");
-    group.throughput(Throughput::Elements(support::TRIALS));
+    group.throughput(Throughput::Elements(trials as u64));
     let mut seed = 0u64;
     group.bench_function("overhead_d6_pop30_gen150", |b| {
         b.iter(|| {

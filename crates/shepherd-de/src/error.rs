@@ -73,9 +73,7 @@ enum SolveErrorKind<E> {
 
 impl<E> SolveError<E> {
     pub(crate) fn config(kind: ConfigErrorKind) -> Self {
-        Self {
-            kind: SolveErrorKind::Config(ConfigError::new(kind)),
-        }
+        ConfigError::new(kind).into()
     }
 
     pub(crate) fn evaluation(e: E) -> Self {

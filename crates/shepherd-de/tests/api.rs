@@ -266,17 +266,20 @@ impl<F: Fn(usize) -> Option<[f64; 3]>> Problem for Guessing<F> {
     }
 }
 
-/// The vectors a run that stops after its initial population evaluates.
-fn initial_population<P: Problem + shepherd_de::MaybeSync>(problem: P, seed: u64) -> Vec<Vec<f64>> {
-    let rec = common::Recording::new(problem);
+/// A DE of 10 members whose budget ends with the initial population.
+fn initial_only() -> De {
     De::builder()
         .population(10)
         .unlimited_generations()
         .max_evaluations(10)
         .build()
         .unwrap()
-        .solve(&rec, seed)
-        .unwrap();
+}
+
+/// The vectors a run that stops after its initial population evaluates.
+fn initial_population<P: Problem + shepherd_de::MaybeSync>(problem: P, seed: u64) -> Vec<Vec<f64>> {
+    let rec = common::Recording::new(problem);
+    initial_only().solve(&rec, seed).unwrap();
     rec.seen.into_inner().unwrap()
 }
 
@@ -337,12 +340,7 @@ fn more_guesses_than_members_fill_the_population_and_a_good_guess_is_the_best() 
         .iter()
         .enumerate()
         .all(|(k, x)| x[0].to_bits() == (0.5 + k as f64 * 0.01).to_bits()));
-    let s = De::builder()
-        .population(10)
-        .unlimited_generations()
-        .max_evaluations(10)
-        .build()
-        .unwrap()
+    let s = initial_only()
         .solve(
             &Guessing {
                 guesses: 1,

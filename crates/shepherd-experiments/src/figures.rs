@@ -2,7 +2,7 @@
 
 use crate::render::{extent, Palette, SvgCanvas};
 use crate::scenario::Scenario;
-use shepherd_flock::{AgentKind, Circle, Trajectory, Vec2};
+use shepherd_flock::{AgentKind, Trajectory, Vec2};
 use std::fmt::Write as _;
 
 /// A trajectory as CSV: `step,agent,kind,x,y`, one line per agent per frame (sheep first,
@@ -35,8 +35,16 @@ pub fn view_box(scenario: &Scenario, extra: impl IntoIterator<Item = Vec2>) -> (
         .obstacles
         .iter()
         .copied()
-        .chain([Circle::new(scenario.goal.center, scenario.goal.radius)]);
+        .chain([scenario.goal.region()]);
     extent(points, circles, 0.02)
+}
+
+/// Every agent's position in every frame, so that a view of the run holds all of them.
+pub(crate) fn trajectory_points(trajectory: &Trajectory) -> impl Iterator<Item = Vec2> + '_ {
+    trajectory
+        .frames
+        .iter()
+        .flat_map(|f| f.sheep.iter().chain(&f.dogs).copied())
 }
 
 /// Draws the static scene: field outline, spawn rectangle corners, obstacles, goal.
@@ -49,7 +57,7 @@ fn draw_scene(c: &mut SvgCanvas, scenario: &Scenario) {
     for o in &scenario.obstacles {
         c.circle(*o, Palette::OBSTACLE, 1.0);
     }
-    let goal = Circle::new(scenario.goal.center, scenario.goal.radius);
+    let goal = scenario.goal.region();
     c.circle(goal, Palette::GOAL, 0.15);
     c.ring(goal, Palette::GOAL, false);
 }
@@ -74,11 +82,7 @@ pub fn scenario_svg(scenario: &Scenario, title: &str, width_px: f64) -> String {
 /// The field with every agent's track: obstacles, goal, the sheep's tracks (thin, blue), the
 /// dog's (red), and the agents' final positions.
 pub fn trajectory_svg(scenario: &Scenario, trajectory: &Trajectory, title: &str) -> String {
-    let all = trajectory
-        .frames
-        .iter()
-        .flat_map(|f| f.sheep.iter().chain(&f.dogs).copied());
-    let (min, max) = view_box(scenario, all);
+    let (min, max) = view_box(scenario, trajectory_points(trajectory));
     let mut c = SvgCanvas::new(min, max, 600.0);
     c.title(title);
     draw_scene(&mut c, scenario);

@@ -42,6 +42,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use shepherd_flock::{Circle, ModelParams, Vec2};
+use shepherd_geom::{closest_point_on_segment, point_segment_distance};
 
 /// The field: `[0, FIELD]²`.
 pub const FIELD: f64 = 200.0;
@@ -162,9 +163,7 @@ pub const TABLE2_LAYOUT_SPECS: [LayoutSpec; 3] = [
 
 /// Distance from `p` to the segment `a`–`b`.
 pub fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
-    let ab = b - a;
-    let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
-    p.distance(a + t * ab)
+    point_segment_distance(p, a, b)
 }
 
 /// Distance from `p` to the spawn box (0 inside).
@@ -250,10 +249,7 @@ pub fn check_layout(obstacles: &[Circle], spec: &LayoutSpec) -> Result<(), Strin
 fn project(mut p: Vec2, spec: &LayoutSpec, route: bool, slack: f64) -> Vec2 {
     let (r, inset) = (spec.radius, spec.inset());
     if route {
-        let (a, b) = (ORIGIN, route_start());
-        let ab = b - a;
-        let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
-        let q = a + t * ab;
+        let q = closest_point_on_segment(p, ORIGIN, route_start());
         let reach = r + ROUTE_CLEARANCE - slack;
         if p.distance(q) > reach {
             p = q + (p - q).normalize() * reach;

@@ -4,7 +4,7 @@
 use crate::render::{extent, Palette, SvgCanvas};
 use crate::runner::initial_setup;
 use crate::scenario::Scenario;
-use crate::tables::ExperimentError;
+use crate::tables::{aligned, column_widths, ExperimentError};
 use rand::SeedableRng;
 use shepherd_flock::{ChaCha8Rng, Circle, HerdingPolicy, Simulation, Vec2};
 use shepherd_planning::{
@@ -70,7 +70,7 @@ impl InitialPlan {
             .iter()
             .map(|k| Circle::new(k.center, k.radius + self.offset))
             .chain(scenario.obstacles.iter().copied())
-            .chain([Circle::new(scenario.goal.center, scenario.goal.radius)]);
+            .chain([scenario.goal.region()]);
         let (min, max) = extent(points, circles, 0.02);
         let mut c = SvgCanvas::new(min, max, 500.0);
         c.title(title);
@@ -87,7 +87,7 @@ impl InitialPlan {
                 true,
             );
         }
-        let goal = Circle::new(scenario.goal.center, scenario.goal.radius);
+        let goal = scenario.goal.region();
         c.ring(goal, Palette::GOAL, false);
         for &s in &self.sheep {
             c.dot(s, 1.8, Palette::SHEEP);
@@ -337,26 +337,13 @@ impl PlannerQuality {
 
     /// Plain text: a caption line and aligned columns.
     pub fn to_text(&self) -> String {
-        let lines = self.lines();
-        let mut w = Self::HEADERS.map(str::len);
-        for l in &lines {
-            for (k, c) in l.iter().enumerate() {
-                w[k] = w[k].max(c.chars().count());
-            }
-        }
-        let row = |cells: [&str; 6]| {
-            let mut s = String::new();
-            for (k, c) in cells.iter().enumerate() {
-                let pad = w[k] - c.chars().count();
-                s.push_str(c);
-                s.push_str(&" ".repeat(pad + 2));
-            }
-            s.trim_end().to_string() + "\n"
-        };
+        let mut lines = vec![Self::HEADERS.map(String::from).to_vec()];
+        lines.extend(self.lines().into_iter().map(Vec::from));
+        let widths = column_widths(&lines);
         let mut s = self.caption() + ":\n";
-        s.push_str(&row(Self::HEADERS));
         for l in &lines {
-            s.push_str(&row([&l[0], &l[1], &l[2], &l[3], &l[4], &l[5]]));
+            s.push_str(&aligned(l, &widths));
+            s.push('\n');
         }
         s
     }

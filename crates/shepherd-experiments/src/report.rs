@@ -1,14 +1,14 @@
 //! The report of `shepherd reproduce`: figures (SVG, one GIF) and `report.md`.
 
 use crate::builtin;
-use crate::figures::{scenario_svg, trajectory_svg};
+use crate::figures::{scenario_svg, trajectory_points, trajectory_svg, view_box};
 use crate::output::{prepare_output_dir, write_atomic};
 use crate::planning::{plan_initial, PlannerQuality};
 use crate::render::{Animation, AnimationFrame, BarChart, BarGroup, BarValue};
 use crate::runner::{initial_setup, run_recorded, run_seed};
 use crate::scenario::{PolicyKind, Scenario};
 use crate::tables::{ExperimentError, ReproTable};
-use shepherd_flock::{Simulation, Trajectory};
+use shepherd_flock::{RunOutcome, Simulation, Trajectory};
 use shepherd_planning::{PlanStage, Unswdst1Policy};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -100,7 +100,7 @@ pub fn table_chart(table: &ReproTable) -> BarChart {
 fn unswdst1_run(
     scenario: &Scenario,
     index: usize,
-) -> Result<(Trajectory, Unswdst1Policy, bool, u64), ExperimentError> {
+) -> Result<(Trajectory, Unswdst1Policy, RunOutcome), ExperimentError> {
     let seed = run_seed(scenario.seed, index);
     let setup = initial_setup(scenario, seed)?;
     let mut policy = Unswdst1Policy::new(scenario.planner.clone(), scenario.planning_bounds())
@@ -108,7 +108,28 @@ fn unswdst1_run(
     let mut sim = Simulation::new(setup, seed).map_err(|e| ExperimentError::Plan(e.to_string()))?;
     let mut traj = Trajectory::default();
     let outcome = sim.run(&mut policy, &mut traj);
-    Ok((traj, policy, outcome.success, outcome.steps))
+    Ok((traj, policy, outcome))
+}
+
+/// The caption and the picture of one recorded run: `caption` and `title` name the run, its
+/// outcome is appended to both.
+fn trajectory_figure(
+    scenario: &Scenario,
+    traj: &Trajectory,
+    outcome: &RunOutcome,
+    caption: &str,
+    title: &str,
+) -> (String, String) {
+    let result = if outcome.success {
+        "success"
+    } else {
+        "failure"
+    };
+    let steps = outcome.steps;
+    (
+        format!("{caption}: {result} in {steps} steps"),
+        trajectory_svg(scenario, traj, &format!("{title} — {steps} steps")),
+    )
 }
 
 /// The animation of a trajectory, one frame every `every` steps (and the last).
@@ -130,22 +151,16 @@ pub fn animation(
             dogs: f.dogs.clone(),
         })
         .collect();
-    let (min, max) = crate::figures::view_box(
+    let (min, max) = view_box(
         scenario,
-        traj.frames
-            .iter()
-            .flat_map(|f| f.sheep.iter().chain(&f.dogs).copied())
-            .chain(path.iter().copied()),
+        trajectory_points(traj).chain(path.iter().copied()),
     );
     Animation {
         min,
         max,
         width_px: 360,
         obstacles: scenario.obstacles.clone(),
-        goal: Some(shepherd_flock::Circle::new(
-            scenario.goal.center,
-            scenario.goal.radius,
-        )),
+        goal: Some(scenario.goal.region()),
         path,
         frames,
         delay_cs: 4,
@@ -202,75 +217,40 @@ pub fn write_figures(out: &Path, tables: &[ReproTable]) -> Result<Vec<Figure>, E
     for p in [PolicyKind::Strombom, PolicyKind::Unswdst] {
         let s = t1.with_n(10).with_policy(p);
         let (r, traj) = run_recorded(&s, 0)?;
-        let title = format!(
-            "{}: Table 1, N = 10, run 0 — {} steps",
-            p.display_name(),
-            r.outcome.steps
+        let name = p.display_name();
+        let (caption, svg) = trajectory_figure(
+            &s,
+            &traj,
+            &r.outcome,
+            &format!("{name} on Table 1's field, N = 10, run 0"),
+            &format!("{name}: Table 1, N = 10, run 0"),
         );
-        put(
-            out,
-            &mut figs,
-            &format!("figures/trajectory-table1-{}.svg", p.as_str()),
-            &format!(
-                "{} on Table 1's field, N = 10, run 0: {} in {} steps",
-                p.display_name(),
-                if r.outcome.success {
-                    "success"
-                } else {
-                    "failure"
-                },
-                r.outcome.steps
-            ),
-            trajectory_svg(&s, &traj, &title).as_bytes(),
-        )?;
+        let file = format!("figures/trajectory-table1-{}.svg", p.as_str());
+        put(out, &mut figs, &file, &caption, svg.as_bytes())?;
     }
+    let n = s13.flock.n;
     let s13u = s13.with_policy(PolicyKind::Unswdst);
     let (r, traj) = run_recorded(&s13u, 0)?;
-    put(
-        out,
-        &mut figs,
-        "figures/trajectory-13-large-unswdst.svg",
-        &format!(
-            "UNSWDST among 13 large obstacles, N = {}, run 0: {} in {} steps",
-            s13.flock.n,
-            if r.outcome.success {
-                "success"
-            } else {
-                "failure"
-            },
-            r.outcome.steps
-        ),
-        trajectory_svg(
-            &s13u,
-            &traj,
-            &format!(
-                "UNSWDST, 13 large, N = {}, run 0 — {} steps",
-                s13.flock.n, r.outcome.steps
-            ),
-        )
-        .as_bytes(),
-    )?;
+    let (caption, svg) = trajectory_figure(
+        &s13u,
+        &traj,
+        &r.outcome,
+        &format!("UNSWDST among 13 large obstacles, N = {n}, run 0"),
+        &format!("UNSWDST, 13 large, N = {n}, run 0"),
+    );
+    let file = "figures/trajectory-13-large-unswdst.svg";
+    put(out, &mut figs, file, &caption, svg.as_bytes())?;
     let s13p = s13.with_policy(PolicyKind::Unswdst1);
-    let (traj, policy, success, steps) = unswdst1_run(&s13p, 0)?;
-    put(
-        out,
-        &mut figs,
-        "figures/trajectory-13-large-unswdst1.svg",
-        &format!(
-            "UNSWDST1 among 13 large obstacles, N = {}, run 0: {} in {steps} steps",
-            s13.flock.n,
-            if success { "success" } else { "failure" }
-        ),
-        trajectory_svg(
-            &s13p,
-            &traj,
-            &format!(
-                "UNSWDST1, 13 large, N = {}, run 0 — {steps} steps",
-                s13.flock.n
-            ),
-        )
-        .as_bytes(),
-    )?;
+    let (traj, policy, outcome) = unswdst1_run(&s13p, 0)?;
+    let (caption, svg) = trajectory_figure(
+        &s13p,
+        &traj,
+        &outcome,
+        &format!("UNSWDST1 among 13 large obstacles, N = {n}, run 0"),
+        &format!("UNSWDST1, 13 large, N = {n}, run 0"),
+    );
+    let file = "figures/trajectory-13-large-unswdst1.svg";
+    put(out, &mut figs, file, &caption, svg.as_bytes())?;
     // Charts.
     for t in tables {
         put(
@@ -299,7 +279,7 @@ pub fn write_figures(out: &Path, tables: &[ReproTable]) -> Result<Vec<Figure>, E
         out,
         &mut figs,
         "figures/unswdst1-13-large.gif",
-        &format!("Animation of the UNSWDST1 run among 13 large obstacles (N = {}, run 0, every 4th step), with its last stage-1 and stage-2 paths", s13.flock.n),
+        &format!("Animation of the UNSWDST1 run among 13 large obstacles (N = {n}, run 0, every 4th step), with its last stage-1 and stage-2 paths"),
         &gif,
     )?;
     Ok(figs)

@@ -93,7 +93,7 @@ pub fn initial_setup(scenario: &Scenario, seed: u64) -> Result<Setup, RunError> 
         obstacles: scenario.obstacles.clone(),
         field: scenario.field.to_field(),
         goal: Goal {
-            region: shepherd_flock::Circle::new(scenario.goal.center, scenario.goal.radius),
+            region: scenario.goal.region(),
             criterion: scenario.goal.criterion,
             max_steps: scenario.step_cap(),
         },

@@ -206,6 +206,13 @@ pub struct GoalSpec {
     pub max_steps: Option<u64>,
 }
 
+impl GoalSpec {
+    /// The goal region as a circle.
+    pub(crate) fn region(&self) -> Circle {
+        Circle::new(self.center, self.radius)
+    }
+}
+
 /// The flock: size and spawn rectangle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlockSpec {
@@ -526,7 +533,12 @@ impl Scenario {
                 format!("{} (got {})", e.reason, e.value),
                 format!(
                     "remove it for the default, {}",
-                    default_model_value(e.field)
+                    default_entry(
+                        ModelParams::default(),
+                        e.field,
+                        "see ModelParams",
+                        "see ModelParams"
+                    )
                 ),
             ));
         }
@@ -537,7 +549,12 @@ impl Scenario {
                     reason,
                     format!(
                         "remove it for the default, {}",
-                        default_planner_value(field)
+                        default_entry(
+                            Unswdst1Config::default(),
+                            field,
+                            "derived from the model parameters",
+                            "see Unswdst1Config"
+                        )
                     ),
                 ),
                 PolicyError::InvalidBounds => Issue::new(
@@ -603,23 +620,14 @@ impl Scenario {
     }
 }
 
-fn default_planner_value(field: &str) -> String {
-    match toml::Value::try_from(Unswdst1Config::default()) {
-        Ok(toml::Value::Table(t)) => match t.get(field) {
-            Some(v) => format!("{field} = {v}"),
-            None => "derived from the model parameters".into(),
-        },
-        _ => "see Unswdst1Config".into(),
-    }
-}
-
-fn default_model_value(field: &str) -> String {
-    match toml::Value::try_from(ModelParams::default()) {
-        Ok(toml::Value::Table(t)) => match t.get(field) {
-            Some(v) => format!("{field} = {v}"),
-            None => "see ModelParams".into(),
-        },
-        _ => "see ModelParams".into(),
+/// `field = value` as `defaults` writes it in TOML; `absent` if it writes no such key, `opaque`
+/// if it is not a TOML table.
+fn default_entry(defaults: impl Serialize, field: &str, absent: &str, opaque: &str) -> String {
+    match toml::Value::try_from(defaults) {
+        Ok(toml::Value::Table(t)) => t
+            .get(field)
+            .map_or_else(|| absent.into(), |v| format!("{field} = {v}")),
+        _ => opaque.into(),
     }
 }
 
@@ -885,7 +893,7 @@ impl FileScenario {
                 p.get_ref().clone()
             }
         };
-        let name = self.name.clone().unwrap_or_else(|| {
+        let name = self.name.unwrap_or_else(|| {
             Path::new(origin)
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
@@ -893,7 +901,7 @@ impl FileScenario {
         });
         let scenario = Scenario {
             name,
-            description: self.description.clone(),
+            description: self.description,
             runs,
             seed,
             field: FieldSpec {
@@ -1006,15 +1014,8 @@ fn path_at(text: &str, span: &Range<usize>) -> String {
     let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
     let mut header = String::new();
     for line in text[..line_start].lines() {
-        let t = line.trim();
-        if t.starts_with('[') {
-            header = t
-                .trim_start_matches('[')
-                .split(']')
-                .next()
-                .unwrap_or("")
-                .trim()
-                .to_string();
+        if let Some(h) = header_of(line) {
+            header = h;
         }
     }
     let here = text[line_start..].lines().next().unwrap_or("");

@@ -284,7 +284,7 @@ fn table2_variant(runs: Option<usize>, paced: bool) -> Result<TablePlan, Experim
         unreachable!("paper::TABLE2 has rows")
     };
     let runs = runs.unwrap_or(base.runs);
-    let notes = vec![
+    let mut notes = vec![
         format!("Success: {}.", criterion_text(&base)),
         format!("Step cap: {}.", cap_text(&base)),
         "Field: open, nominal 200×200 (the planner's search box); goal (0, 0); dog starts at (0, 0); flock spawned uniformly in [60, 100]²; obstacle layouts generated once and committed (configs/table2-*.toml).".into(),
@@ -294,7 +294,6 @@ fn table2_variant(runs: Option<usize>, paced: bool) -> Result<TablePlan, Experim
         ),
         "UNSWDST1: shepherd-planning's Unswdst1Policy with its default settings (DE population 30, 150 generations, D = 3, P = 100; stage-1 safety radius r_s = 65).".into(),
     ];
-    let mut notes = notes;
     if paced {
         notes.push("Variant, not the paper's table: in stage 1 the dog steps onto the next of the path's 100 samples each step (stage1_pace = \"one_sample_per_step\"), so stage 1 takes ≈ 99 steps whatever the path's length and the dog may run faster than δ_s; same runs (seeds) as Table 2.".into());
     }
@@ -338,6 +337,35 @@ pub fn run_tables(
             p.assemble(mine, elapsed)
         })
         .collect())
+}
+
+/// The width in characters of each column of `lines` (which may be of different lengths).
+pub(crate) fn column_widths<S: AsRef<str>>(lines: &[Vec<S>]) -> Vec<usize> {
+    let cols = lines.iter().map(Vec::len).max().unwrap_or(0);
+    (0..cols)
+        .map(|c| {
+            lines
+                .iter()
+                .filter_map(|l| l.get(c))
+                .map(|s| s.as_ref().chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect()
+}
+
+/// One line of a plain-text table: `cells` padded to `widths`, two spaces apart, with no
+/// trailing blanks.
+pub(crate) fn aligned<S: AsRef<str>>(cells: &[S], widths: &[usize]) -> String {
+    let padded: Vec<String> = cells
+        .iter()
+        .zip(widths)
+        .map(|(s, &w)| {
+            let s = s.as_ref();
+            format!("{s}{}", " ".repeat(w.saturating_sub(s.chars().count())))
+        })
+        .collect();
+    padded.join("  ").trim_end().to_string()
 }
 
 fn fmt_rate(r: f64) -> String {
@@ -413,18 +441,8 @@ impl ReproTable {
             lines.extend(metric_lines(row));
             separators.push(lines.len());
         }
-        let cols = lines.iter().map(Vec::len).max().unwrap_or(0);
-        let widths: Vec<usize> = (0..cols)
-            .map(|c| {
-                lines
-                    .iter()
-                    .filter_map(|l| l.get(c))
-                    .map(|s| s.chars().count())
-                    .max()
-                    .unwrap_or(0)
-            })
-            .collect();
-        let total: usize = widths.iter().sum::<usize>() + 2 * cols.saturating_sub(1);
+        let widths = column_widths(&lines);
+        let total: usize = widths.iter().sum::<usize>() + 2 * widths.len().saturating_sub(1);
         let mut out = String::new();
         let _ = writeln!(out, "{}", self.title);
         let _ = writeln!(out, "{}", "=".repeat(total));
@@ -432,15 +450,7 @@ impl ReproTable {
             if separators.contains(&i) {
                 let _ = writeln!(out, "{}", "-".repeat(total));
             }
-            let cells: Vec<String> = line
-                .iter()
-                .enumerate()
-                .map(|(c, s)| {
-                    let pad = widths[c].saturating_sub(s.chars().count());
-                    format!("{s}{}", " ".repeat(pad))
-                })
-                .collect();
-            let _ = writeln!(out, "{}", cells.join("  ").trim_end());
+            let _ = writeln!(out, "{}", aligned(line, &widths));
         }
         let _ = writeln!(out, "{}", "=".repeat(total));
         for n in &self.notes {

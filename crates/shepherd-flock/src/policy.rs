@@ -2,7 +2,7 @@
 //! the two reactive policies: Strömbom's and UNSWDST.
 
 use crate::dog::{
-    collecting_point, driving_point, herd_radius, strombom_collect_target, unswdst_collect_target,
+    collecting_point, driving_point, strombom_collect_target, unswdst_collect_target,
 };
 use crate::params::ModelParams;
 use crate::scene::{Field, Goal};
@@ -98,7 +98,7 @@ pub struct WorldView<'a> {
 impl WorldView<'_> {
     /// `f(N) = r_a·N^(2/3)` for this flock.
     pub fn herd_radius(&self) -> f64 {
-        herd_radius(self.params.sheep_sheep_range, self.sheep.len())
+        self.params.herd_radius(self.sheep.len())
     }
 
     /// The driving point `P_d` for this flock and goal.

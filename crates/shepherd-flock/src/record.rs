@@ -70,26 +70,26 @@ pub struct TrajectoryFrame {
 impl TrajectoryFrame {
     /// Every agent in the frame, sheep first, then dogs.
     pub fn agents(&self) -> impl Iterator<Item = AgentRecord> + '_ {
-        let sheep = self
-            .sheep
-            .iter()
-            .enumerate()
-            .map(|(index, &position)| AgentRecord {
-                kind: AgentKind::Sheep,
-                index,
-                position,
-            });
-        let dogs = self
-            .dogs
-            .iter()
-            .enumerate()
-            .map(|(index, &position)| AgentRecord {
-                kind: AgentKind::Dog,
-                index,
-                position,
-            });
-        sheep.chain(dogs)
+        agent_records(&self.sheep, &self.dogs)
     }
+}
+
+/// Every agent, sheep first, then dogs.
+pub(crate) fn agent_records<'a>(
+    sheep: &'a [Vec2],
+    dogs: &'a [Vec2],
+) -> impl Iterator<Item = AgentRecord> + 'a {
+    let of_kind = |kind, positions: &'a [Vec2]| {
+        positions
+            .iter()
+            .enumerate()
+            .map(move |(index, &position)| AgentRecord {
+                kind,
+                index,
+                position,
+            })
+    };
+    of_kind(AgentKind::Sheep, sheep).chain(of_kind(AgentKind::Dog, dogs))
 }
 
 /// A whole run in memory, one [`TrajectoryFrame`] per recorded frame.

@@ -2,6 +2,7 @@
 //! validation, and a seeded spawner.
 
 use crate::params::{ModelParams, ParamsError};
+use crate::record::{agent_records, AgentRecord};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
@@ -71,13 +72,16 @@ impl Goal {
     /// Whether the flock (with global centre of mass `gcm`) satisfies the success criterion.
     /// "Within" includes the boundary.
     pub fn reached(&self, sheep: &[Vec2], gcm: Vec2) -> bool {
-        let r2 = self.region.radius * self.region.radius;
         match self.criterion {
-            SuccessCriterion::AllSheep => sheep
-                .iter()
-                .all(|s| s.distance_squared(self.region.center) <= r2),
-            SuccessCriterion::Gcm => gcm.distance_squared(self.region.center) <= r2,
+            SuccessCriterion::AllSheep => sheep.iter().all(|&s| self.within(s)),
+            SuccessCriterion::Gcm => self.within(gcm),
         }
+    }
+
+    /// Whether `p` is within the goal region. Boundary included, unlike [`Circle::contains`]
+    /// (strict, the no-entry rule of obstacles).
+    pub(crate) fn within(&self, p: Vec2) -> bool {
+        p.distance_squared(self.region.center) <= self.region.radius * self.region.radius
     }
 }
 
@@ -180,34 +184,26 @@ impl Setup {
             return Err(SetupError::NoDog);
         }
         if let Field::Paddock { min, max } = self.field {
-            if !min.is_finite() || !max.is_finite() || min.cmpgt(max).any() {
+            if !is_valid_rectangle(min, max) {
                 return Err(SetupError::InvalidField);
             }
         }
-        for (i, o) in self.obstacles.iter().enumerate() {
-            if !o.center.is_finite() || !o.radius.is_finite() || o.radius < 0.0 {
-                return Err(SetupError::InvalidObstacle(i));
-            }
+        if let Some(i) = self.obstacles.iter().position(|o| !is_valid_circle(o)) {
+            return Err(SetupError::InvalidObstacle(i));
         }
         let g = self.goal.region;
-        if !g.center.is_finite() || !g.radius.is_finite() || g.radius < 0.0 {
+        if !is_valid_circle(&g) {
             return Err(SetupError::InvalidGoal);
         }
         if let Some(o) = self.obstacles.iter().position(|o| o.contains(g.center)) {
             return Err(SetupError::GoalInsideObstacle(o));
         }
-        let agents = self
-            .sheep
-            .iter()
-            .enumerate()
-            .map(|(i, &p)| (AgentKind::Sheep, i, p))
-            .chain(
-                self.dogs
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &p)| (AgentKind::Dog, i, p)),
-            );
-        for (kind, index, p) in agents {
+        for AgentRecord {
+            kind,
+            index,
+            position: p,
+        } in agent_records(&self.sheep, &self.dogs)
+        {
             if !p.is_finite() {
                 return Err(SetupError::NonFiniteAgent { kind, index });
             }
@@ -224,6 +220,16 @@ impl Setup {
         }
         Ok(())
     }
+}
+
+/// Whether `[min, max]` is a rectangle: finite corners, `min ≤ max` on both axes.
+fn is_valid_rectangle(min: Vec2, max: Vec2) -> bool {
+    min.is_finite() && max.is_finite() && !min.cmpgt(max).any()
+}
+
+/// Whether `c` has a finite centre and a finite, non-negative radius.
+fn is_valid_circle(c: &Circle) -> bool {
+    c.center.is_finite() && c.radius.is_finite() && c.radius >= 0.0
 }
 
 /// Why [`spawn_uniform`] failed.
@@ -251,7 +257,7 @@ pub fn spawn_uniform<R: Rng + ?Sized>(
     obstacles: &[Circle],
     rng: &mut R,
 ) -> Result<Vec<Vec2>, SpawnError> {
-    if !min.is_finite() || !max.is_finite() || min.cmpgt(max).any() {
+    if !is_valid_rectangle(min, max) {
         return Err(SpawnError::InvalidRectangle);
     }
     let budget = 1000 * (n as u64 + 1);
@@ -282,23 +288,18 @@ mod tests {
 
     #[test]
     fn spawn_avoids_obstacles_and_is_deterministic() {
+        let spawn = |n, obstacles: &[Circle]| {
+            spawn_uniform(
+                n,
+                Vec2::ZERO,
+                Vec2::splat(10.0),
+                obstacles,
+                &mut ChaCha8Rng::seed_from_u64(3),
+            )
+        };
         let obs = [Circle::new(Vec2::new(5.0, 5.0), 4.0)];
-        let a = spawn_uniform(
-            200,
-            Vec2::ZERO,
-            Vec2::splat(10.0),
-            &obs,
-            &mut ChaCha8Rng::seed_from_u64(3),
-        )
-        .unwrap();
-        let b = spawn_uniform(
-            200,
-            Vec2::ZERO,
-            Vec2::splat(10.0),
-            &obs,
-            &mut ChaCha8Rng::seed_from_u64(3),
-        )
-        .unwrap();
+        let a = spawn(200, &obs).unwrap();
+        let b = spawn(200, &obs).unwrap();
         assert_eq!(a, b);
         assert!(a.iter().all(|p| !obs[0].contains(*p)
             && Field::Paddock {
@@ -308,13 +309,7 @@ mod tests {
             .contains(*p)));
         let full = [Circle::new(Vec2::splat(5.0), 100.0)];
         assert!(matches!(
-            spawn_uniform(
-                1,
-                Vec2::ZERO,
-                Vec2::splat(10.0),
-                &full,
-                &mut ChaCha8Rng::seed_from_u64(3)
-            ),
+            spawn(1, &full),
             Err(SpawnError::TooManyRejections { .. })
         ));
     }

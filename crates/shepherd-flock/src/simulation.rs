@@ -310,18 +310,13 @@ impl Simulation {
             recorder.record(&self.frame());
         };
         let g = self.gcm();
-        let r2 = self.goal.region.radius * self.goal.region.radius;
         RunOutcome {
             success,
             steps: self.steps,
             final_spread: flock_spread(&self.sheep, g),
             final_gcm: g,
             final_gcm_to_goal: g.distance(self.goal.region.center),
-            sheep_in_goal: self
-                .sheep
-                .iter()
-                .filter(|s| s.distance_squared(self.goal.region.center) <= r2)
-                .count(),
+            sheep_in_goal: self.sheep.iter().filter(|&&s| self.goal.within(s)).count(),
             modes,
         }
     }

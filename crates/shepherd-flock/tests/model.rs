@@ -13,6 +13,22 @@ struct Fixed {
     burn: usize,
 }
 
+impl Fixed {
+    fn stay() -> Self {
+        Self {
+            target: None,
+            burn: 0,
+        }
+    }
+
+    fn towards(target: Vec2) -> Self {
+        Self {
+            target: Some(target),
+            burn: 0,
+        }
+    }
+}
+
 impl HerdingPolicy for Fixed {
     fn decide(&mut self, _w: &WorldView<'_>, _dog: usize, rng: &mut ChaCha8Rng) -> DogCommand {
         for _ in 0..self.burn {
@@ -56,10 +72,7 @@ fn grazing_moves(p: f64, steps: usize) -> usize {
     };
     let far_dog = Vec2::new(1000.0, 0.0);
     let mut sim = Simulation::new(setup(params, vec![Vec2::ZERO], far_dog, vec![]), 11).unwrap();
-    let mut stay = Fixed {
-        target: None,
-        burn: 0,
-    };
+    let mut stay = Fixed::stay();
     let mut moves = 0;
     for _ in 0..steps {
         let before = sim.sheep()[0];
@@ -101,10 +114,7 @@ fn a_lone_sheep_flees_the_dog_in_a_straight_line() {
         1,
     )
     .unwrap();
-    sim.step(&mut Fixed {
-        target: None,
-        burn: 0,
-    });
+    sim.step(&mut Fixed::stay());
     assert!(close(sim.sheep()[0], Vec2::new(3.6, 4.8), 1e-12));
     assert!(close(sim.sheep_headings()[0], Vec2::new(0.6, 0.8), 1e-12));
     assert_eq!(
@@ -130,10 +140,7 @@ fn sheep_attraction_and_repulsion_terms() {
     let b = Vec2::new(1.0, 0.0);
     let dog = Vec2::new(0.5, -60.0);
     let mut sim = Simulation::new(setup(params, vec![a, b], dog, vec![]), 1).unwrap();
-    sim.step(&mut Fixed {
-        target: None,
-        burn: 0,
-    });
+    sim.step(&mut Fixed::stay());
     let dog_term = (a - dog).normalize();
     let expect = (Vec2::new(-2.0, 0.0) + Vec2::new(1.05, 0.0) + dog_term).normalize();
     assert!(
@@ -142,6 +149,27 @@ fn sheep_attraction_and_repulsion_terms() {
         sim.sheep()[0],
         a + expect
     );
+}
+
+/// A dog at (−20, 0) without noise or obstacle repulsion, headed for (20, 0) straight across
+/// `obstacle`; the only sheep is far away, so the stop rule never holds it.
+fn dog_driven_across(obstacle: Circle) -> (Simulation, Fixed) {
+    let params = ModelParams {
+        dog_noise_weight: 0.0,
+        obstacle_dog_weight: 0.0,
+        ..Default::default()
+    };
+    let sim = Simulation::new(
+        setup(
+            params,
+            vec![Vec2::new(500.0, 0.0)],
+            Vec2::new(-20.0, 0.0),
+            vec![obstacle],
+        ),
+        1,
+    )
+    .unwrap();
+    (sim, Fixed::towards(Vec2::new(20.0, 0.0)))
 }
 
 #[test]
@@ -159,10 +187,7 @@ fn obstacle_repels_an_undisturbed_sheep_and_is_never_entered() {
         1,
     )
     .unwrap();
-    let mut stay = Fixed {
-        target: None,
-        burn: 0,
-    };
+    let mut stay = Fixed::stay();
     sim.step(&mut stay);
     assert!(close(
         sim.sheep()[0],
@@ -180,25 +205,7 @@ fn obstacle_repels_an_undisturbed_sheep_and_is_never_entered() {
     );
 
     // A dog driven straight into the obstacle stops at its boundary, never inside.
-    let params = ModelParams {
-        dog_noise_weight: 0.0,
-        obstacle_dog_weight: 0.0,
-        ..Default::default()
-    };
-    let mut sim = Simulation::new(
-        setup(
-            params,
-            vec![Vec2::new(500.0, 0.0)],
-            Vec2::new(-20.0, 0.0),
-            vec![obs],
-        ),
-        1,
-    )
-    .unwrap();
-    let mut into = Fixed {
-        target: Some(Vec2::new(20.0, 0.0)),
-        burn: 0,
-    };
+    let (mut sim, mut into) = dog_driven_across(obs);
     for _ in 0..30 {
         sim.step(&mut into);
         assert!(!obs.contains(sim.dogs()[0]));
@@ -215,25 +222,7 @@ fn a_dog_cannot_step_over_a_small_obstacle() {
     // Radius 0.5 < δ_s = 1.5: with end positions only, the dog (steps at x = −20 + 1.5·t)
     // would jump from x = −0.5 to x = 1 across it. It stops where it first meets it instead.
     let obs = Circle::new(Vec2::ZERO, 0.5);
-    let params = ModelParams {
-        dog_noise_weight: 0.0,
-        obstacle_dog_weight: 0.0,
-        ..Default::default()
-    };
-    let mut sim = Simulation::new(
-        setup(
-            params,
-            vec![Vec2::new(500.0, 0.0)],
-            Vec2::new(-20.0, 0.0),
-            vec![obs],
-        ),
-        1,
-    )
-    .unwrap();
-    let mut into = Fixed {
-        target: Some(Vec2::new(20.0, 0.0)),
-        burn: 0,
-    };
+    let (mut sim, mut into) = dog_driven_across(obs);
     for _ in 0..30 {
         sim.step(&mut into);
         assert!(!obs.contains(sim.dogs()[0]));
@@ -259,10 +248,7 @@ fn dog_steps_towards_its_target_and_obeys_the_stop_rule() {
         1,
     )
     .unwrap();
-    let mut up = Fixed {
-        target: Some(Vec2::new(0.0, 100.0)),
-        burn: 0,
-    };
+    let mut up = Fixed::towards(Vec2::new(0.0, 100.0));
     sim.step(&mut up);
     assert!(close(sim.dogs()[0], Vec2::new(0.0, 1.5), 1e-12));
     assert_eq!(sim.dog_modes()[0], DogMode::Other(7));
@@ -291,10 +277,7 @@ fn the_policy_stream_does_not_shift_the_noise() {
         .unwrap()
     };
     let (mut a, mut b) = (mk(), mk());
-    let mut pa = Fixed {
-        target: Some(Vec2::new(50.0, 50.0)),
-        burn: 0,
-    };
+    let mut pa = Fixed::towards(Vec2::new(50.0, 50.0));
     let mut pb = Fixed {
         target: Some(Vec2::new(50.0, 50.0)),
         burn: 13,
@@ -312,26 +295,19 @@ fn the_policy_stream_does_not_shift_the_noise() {
     };
     assert_eq!(bits(&a), bits(&b));
     // ... while a different seed does change them.
-    let mut c = Simulation::new(
-        setup(
-            ModelParams::default(),
-            a.sheep().to_vec(),
-            a.dogs()[0],
-            vec![],
-        ),
-        10,
-    )
-    .unwrap();
-    let mut d = Simulation::new(
-        setup(
-            ModelParams::default(),
-            a.sheep().to_vec(),
-            a.dogs()[0],
-            vec![],
-        ),
-        11,
-    )
-    .unwrap();
+    let from_a = |seed| {
+        Simulation::new(
+            setup(
+                ModelParams::default(),
+                a.sheep().to_vec(),
+                a.dogs()[0],
+                vec![],
+            ),
+            seed,
+        )
+        .unwrap()
+    };
+    let (mut c, mut d) = (from_a(10), from_a(11));
     c.step(&mut pa);
     d.step(&mut pa);
     assert_ne!(bits(&c), bits(&d));
@@ -398,13 +374,7 @@ fn run_stops_at_the_cap_or_on_success() {
         1,
     )
     .unwrap();
-    let out = sim.run(
-        &mut Fixed {
-            target: None,
-            burn: 0,
-        },
-        &mut shepherd_flock::NoRecorder,
-    );
+    let out = sim.run(&mut Fixed::stay(), &mut shepherd_flock::NoRecorder);
     assert!(!out.success);
     assert_eq!(out.steps, 100);
     assert_eq!(out.modes.other, 100);

@@ -1,8 +1,11 @@
 //! Instruction-count benchmarks (see docs/CONTRIBUTING.md): `icount --list` prints the names,
 //! `icount NAME ITERS` sets NAME up once and runs its body ITERS times.
 
-use shepherd_geom::{CubicSpline, PathSampler, Vec2};
 use std::hint::black_box;
+
+use shepherd_geom::CubicSpline;
+
+mod support;
 
 const NAMES: &[&str] = &[
     "geom/sample_path_d3_p100",
@@ -11,40 +14,21 @@ const NAMES: &[&str] = &[
 ];
 
 fn run(name: &str, iters: u64) -> Result<(), String> {
-    let sampler = PathSampler::new(3).map_err(|e| e.to_string())?;
-    let (start, target) = (Vec2::new(0.0, 0.0), Vec2::new(100.0, 80.0));
-    let flat = [20.0, 35.0, 55.0, 30.0, 80.0, 60.0];
-    let mut out = vec![Vec2::ZERO; sampler.samples()];
+    let mut path = support::PaperPath::new().map_err(|e| e.to_string())?;
     match name {
         "geom/sample_path_d3_p100" => {
             for _ in 0..iters {
-                sampler
-                    .sample_flat_into(
-                        black_box(start),
-                        black_box(&flat),
-                        black_box(target),
-                        &mut out,
-                    )
-                    .map_err(|e| e.to_string())?;
-                black_box(&out);
+                path.sample().map_err(|e| e.to_string())?;
             }
         }
         "geom/path_length_d3_p100" => {
             for _ in 0..iters {
-                let len = sampler
-                    .flat_length(
-                        black_box(start),
-                        black_box(&flat),
-                        black_box(target),
-                        &mut out,
-                    )
-                    .map_err(|e| e.to_string())?;
-                black_box(len);
+                path.length().map_err(|e| e.to_string())?;
             }
         }
         "geom/spline_new_n5" => {
-            let knots = sampler.knots().to_vec();
-            let ys = [0.0, 35.0, 30.0, 60.0, 80.0];
+            let knots = path.sampler.knots().to_vec();
+            let (_, ys) = path.coordinates();
             for _ in 0..iters {
                 let s = CubicSpline::new(black_box(&knots), black_box(&ys))
                     .map_err(|e| e.to_string())?;

@@ -9,41 +9,17 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use shepherd_geom::{CubicSpline, PathSampler, Vec2};
 use std::hint::black_box;
 
-fn bench(c: &mut Criterion) {
-    let sampler = PathSampler::new(3).unwrap();
-    let (start, target) = (Vec2::new(0.0, 0.0), Vec2::new(100.0, 80.0));
-    let flat = [20.0, 35.0, 55.0, 30.0, 80.0, 60.0];
-    let mut out = vec![Vec2::ZERO; sampler.samples()];
+mod support;
 
-    c.bench_function("sample_path_d3_p100", |b| {
-        b.iter(|| {
-            sampler
-                .sample_flat_into(
-                    black_box(start),
-                    black_box(&flat),
-                    black_box(target),
-                    &mut out,
-                )
-                .unwrap();
-            black_box(&out);
-        })
-    });
-    c.bench_function("path_length_d3_p100", |b| {
-        b.iter(|| {
-            sampler
-                .flat_length(
-                    black_box(start),
-                    black_box(&flat),
-                    black_box(target),
-                    &mut out,
-                )
-                .unwrap()
-        })
-    });
+fn bench(c: &mut Criterion) {
+    let mut path = support::PaperPath::new().unwrap();
+    c.bench_function("sample_path_d3_p100", |b| b.iter(|| path.sample().unwrap()));
+    c.bench_function("path_length_d3_p100", |b| b.iter(|| path.length().unwrap()));
     // For comparison: the general route (build two splines, evaluate 100 points each).
+    let sampler = &path.sampler;
     let knots = sampler.knots().to_vec();
-    let xs = [0.0, 20.0, 55.0, 80.0, 100.0];
-    let ys = [0.0, 35.0, 30.0, 60.0, 80.0];
+    let (xs, ys) = path.coordinates();
+    let mut out = vec![Vec2::ZERO; sampler.samples()];
     c.bench_function("general_spline_d3_p100", |b| {
         b.iter(|| {
             let sx = CubicSpline::new(&knots, black_box(&xs)).unwrap();

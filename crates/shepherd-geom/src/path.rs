@@ -92,9 +92,7 @@ const LANES: usize = 4;
 /// that are equal as fractions (`i/(D+1) = p/(P−1)`) are equal as floats too; both ends exact.
 /// (MATLAB's `linspace` may differ from this by an ulp; at 1e-12 that is irrelevant.)
 fn linspace01(n: usize) -> Vec<Real> {
-    if n == 1 {
-        return vec![1.0];
-    }
+    debug_assert!(n >= 2, "both ends of [0, 1] need n >= 2");
     let last = (n - 1) as Real;
     (0..n).map(|k| k as Real / last).collect()
 }
@@ -194,26 +192,14 @@ impl PathSampler {
         target: Vec2,
         out: &mut [Vec2],
     ) -> Result<(), PathError> {
-        if waypoints.len() != self.waypoints {
-            return Err(PathError::new(PathErrorKind::WaypointCount {
-                expected: self.waypoints,
-                got: waypoints.len(),
-            }));
-        }
-        self.check_out(out)?;
-        if !(start.is_finite() && target.is_finite() && waypoints.iter().all(|w| w.is_finite())) {
-            return Err(PathError::new(PathErrorKind::NonFinite));
-        }
-        self.combine(out, |j| {
-            if j == 0 {
-                start
-            } else if j <= self.waypoints {
-                waypoints[j - 1]
-            } else {
-                target
-            }
-        });
-        Ok(())
+        self.check_waypoints(waypoints)?;
+        self.checked_combine(
+            start,
+            target,
+            || waypoints.iter().all(|w| w.is_finite()),
+            out,
+            |i| waypoints[i],
+        )
     }
 
     /// Like [`sample_into`](Self::sample_into), with the way-points as the optimiser's flat
@@ -238,20 +224,13 @@ impl PathSampler {
                 got: flat.len(),
             }));
         }
-        self.check_out(out)?;
-        if !(start.is_finite() && target.is_finite() && flat.iter().all(|v| v.is_finite())) {
-            return Err(PathError::new(PathErrorKind::NonFinite));
-        }
-        self.combine(out, |j| {
-            if j == 0 {
-                start
-            } else if j <= self.waypoints {
-                Vec2::new(flat[2 * j - 2], flat[2 * j - 1])
-            } else {
-                target
-            }
-        });
-        Ok(())
+        self.checked_combine(
+            start,
+            target,
+            || flat.iter().all(|v| v.is_finite()),
+            out,
+            |i| Vec2::new(flat[2 * i], flat[2 * i + 1]),
+        )
     }
 
     /// The sampled path as a new vector (allocates: for tests, plots and one-off use).
@@ -281,12 +260,7 @@ impl PathSampler {
         waypoints: &[Vec2],
         target: Vec2,
     ) -> Result<Vec<Vec2>, PathError> {
-        if waypoints.len() != self.waypoints {
-            return Err(PathError::new(PathErrorKind::WaypointCount {
-                expected: self.waypoints,
-                got: waypoints.len(),
-            }));
-        }
+        self.check_waypoints(waypoints)?;
         let pts: Vec<Vec2> = std::iter::once(start)
             .chain(waypoints.iter().copied())
             .chain(std::iter::once(target))
@@ -319,15 +293,50 @@ impl PathSampler {
         Ok(crate::segment::polyline_length(out))
     }
 
-    fn check_out(&self, out: &[Vec2]) -> Result<(), PathError> {
-        if out.len() == self.samples {
+    fn check_waypoints(&self, waypoints: &[Vec2]) -> Result<(), PathError> {
+        if waypoints.len() == self.waypoints {
             Ok(())
         } else {
-            Err(PathError::new(PathErrorKind::OutputLength {
-                expected: self.samples,
-                got: out.len(),
+            Err(PathError::new(PathErrorKind::WaypointCount {
+                expected: self.waypoints,
+                got: waypoints.len(),
             }))
         }
+    }
+
+    /// What [`sample_into`](Self::sample_into) and [`sample_flat_into`](Self::sample_flat_into)
+    /// share once the way-point count is checked: they differ only in how way-point `i` is read.
+    #[inline]
+    fn checked_combine(
+        &self,
+        start: Vec2,
+        target: Vec2,
+        waypoints_finite: impl FnOnce() -> bool,
+        out: &mut [Vec2],
+        waypoint: impl Fn(usize) -> Vec2,
+    ) -> Result<(), PathError> {
+        if out.len() != self.samples {
+            return Err(PathError::new(PathErrorKind::OutputLength {
+                expected: self.samples,
+                got: out.len(),
+            }));
+        }
+        if !(start.is_finite() && target.is_finite() && waypoints_finite()) {
+            return Err(PathError::new(PathErrorKind::NonFinite));
+        }
+        // By value, so that `combine` reads the ends and `D` from the closure itself rather than
+        // through references to this frame (about 7 instructions per path, callgrind).
+        let d = self.waypoints;
+        self.combine(out, move |j| {
+            if j == 0 {
+                start
+            } else if j <= d {
+                waypoint(j - 1)
+            } else {
+                target
+            }
+        });
+        Ok(())
     }
 
     /// `out[p] = Σ_j W[p][j] · point(j)`, then the end samples are overwritten with the end

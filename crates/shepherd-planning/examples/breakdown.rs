@@ -202,6 +202,22 @@ fn std(v: &[f64]) -> f64 {
     (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (v.len() as f64 - 1.0).max(1.0)).sqrt()
 }
 
+/// The steps of the successful runs among `(success, steps)`: how many, best, mean, std.
+fn successes(runs: impl Iterator<Item = (bool, u64)>) -> (usize, f64, f64, f64) {
+    let ok: Vec<f64> = runs.filter(|r| r.0).map(|r| r.1 as f64).collect();
+    let best = ok.iter().copied().fold(f64::INFINITY, f64::min);
+    (ok.len(), best, mean(ok.iter().copied()), std(&ok))
+}
+
+/// A step for printing, -1 for "never" (`u64::MAX`).
+fn step_or_never(step: u64) -> i64 {
+    if step == u64::MAX {
+        -1
+    } else {
+        step as i64
+    }
+}
+
 fn main() {
     let all: Vec<String> = std::env::args().skip(1).collect();
     let nums: Vec<u64> = all.iter().filter_map(|a| a.parse().ok()).collect();
@@ -245,7 +261,7 @@ fn main() {
                 a.steps, if a.success { ' ' } else { '!' }, a.s1, a.s1_follow, a.s1_fallback, a.s2, a.s2_path, a.s2_collect,
                 a.s2_other, a.stopped, a.l1_plan, a.l1_line, a.l1_exact, a.l1_walked, a.l2_plan, a.l2_line, a.s2_lag,
                 a.s2_to_goal, a.tail, a.plans1, a.plans2, a.replans1, a.replans2,
-                if a.cohesive_at == u64::MAX { -1 } else { a.cohesive_at as i64 },
+                step_or_never(a.cohesive_at),
             );
         }
         r1s.push(a);
@@ -255,25 +271,21 @@ fn main() {
                 println!(
                     "        U0 {:4}{} | collect {:3} drive {:3} stop {:3} | first drive @{:3} gcm-in-goal @{:3} tail {:3} | cohesive@{}",
                     b.steps, if b.success { ' ' } else { '!' }, b.collect, b.drive, b.stopped,
-                    b.first_drive as i64, b.to_goal, b.tail,
-                    if b.cohesive_at == u64::MAX { -1 } else { b.cohesive_at as i64 },
+                    step_or_never(b.first_drive), b.to_goal, b.tail,
+                    step_or_never(b.cohesive_at),
                 );
             }
             r0s.push(b);
         }
     }
     let m1 = |f: fn(&Run1) -> f64| mean(r1s.iter().map(f));
-    let ok1: Vec<f64> = r1s
-        .iter()
-        .filter(|r| r.success)
-        .map(|r| r.steps as f64)
-        .collect();
+    let (ok, best, mean1, std1) = successes(r1s.iter().map(|r| (r.success, r.steps)));
     println!(
         "{layout} N={n} seeds={seeds} {overrides:?}\nUNSWDST1: success {}/{seeds}, best {}, mean {:.1}, std {:.1} | stage1 {:.1} (path {:.1}, fallback {:.1}) | stage2 {:.1} (path {:.1}, collect {:.1}, other {:.1}) | stopped {:.1} | L1 plan {:.1} / line {:.1} (x{:.2}) / exact {:.1}, walked {:.1} | L2 plan {:.1} / line {:.1} | lag {:.1}, s2 to goal {:.1}, tail {:.1} | plans {:.1}+{:.1}, replans {:.1}+{:.1}",
-        ok1.len(),
-        ok1.iter().copied().fold(f64::INFINITY, f64::min),
-        mean(ok1.iter().copied()),
-        std(&ok1),
+        ok,
+        best,
+        mean1,
+        std1,
         m1(|r| r.s1 as f64),
         m1(|r| r.s1_follow as f64),
         m1(|r| r.s1_fallback as f64),
@@ -299,17 +311,13 @@ fn main() {
     );
     if !nobase {
         let m0 = |f: fn(&Run0) -> f64| mean(r0s.iter().map(f));
-        let ok0: Vec<f64> = r0s
-            .iter()
-            .filter(|r| r.success)
-            .map(|r| r.steps as f64)
-            .collect();
+        let (ok, best, mean0, std0) = successes(r0s.iter().map(|r| (r.success, r.steps)));
         println!(
             "UNSWDST:  success {}/{seeds}, best {}, mean {:.1}, std {:.1} | collect {:.1}, drive {:.1}, stopped {:.1} | first drive {:.1}, gcm in goal {:.1}, tail {:.1}",
-            ok0.len(),
-            ok0.iter().copied().fold(f64::INFINITY, f64::min),
-            mean(ok0.iter().copied()),
-            std(&ok0),
+            ok,
+            best,
+            mean0,
+            std0,
             m0(|r| r.collect as f64),
             m0(|r| r.drive as f64),
             m0(|r| r.stopped as f64),

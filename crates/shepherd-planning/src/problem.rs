@@ -230,47 +230,29 @@ impl PathProblem {
 
     /// The violation `ψ` of already sampled points (see the type's documentation).
     pub fn violation_of(&self, samples: &[Vec2]) -> f64 {
-        let mut psi = 0.0;
-        for (i, &p) in samples.iter().enumerate() {
-            let mut t = 0.0;
-            self.add_violation(p, &mut t);
-            if t > 0.0 {
-                // Arc-length weight: half the polyline segments on either side of the sample
-                // (deviation from eq. vio/vio2, see the crate README). Floored so that an
-                // infeasible sample always counts.
-                let before = if i > 0 {
-                    p.distance(samples[i - 1])
-                } else {
-                    0.0
-                };
-                let after = samples.get(i + 1).map_or(0.0, |&q| p.distance(q));
-                psi += (t * 0.5 * (before + after)).max(f64::MIN_POSITIVE);
-            }
-        }
-        psi
+        let beside = |i: usize| {
+            let before = if i > 0 {
+                samples[i].distance(samples[i - 1])
+            } else {
+                0.0
+            };
+            before + samples.get(i + 1).map_or(0.0, |&q| samples[i].distance(q))
+        };
+        self.violation_weighted(samples, beside, f64::INFINITY)
     }
 
-    /// Adds the violation terms of sample `p` to `psi`, in the order of its cell's circles
-    /// (one accumulator for the whole path, so the sum is the same, bit for bit, however the
-    /// loop over the samples is organised).
-    #[inline]
-    fn add_violation(&self, p: Vec2, psi: &mut f64) {
-        for it in self.grid.candidates(p) {
-            let d2 = p.distance_squared(it.center);
-            if d2 < it.reach2 {
-                *psi += ((it.reach - d2.sqrt()) * it.inv_r).max(f64::MIN_POSITIVE);
-            }
-        }
-    }
-
-    /// [`violation_of`](Self::violation_of) with the polyline's segment lengths already
-    /// computed (`seg[i] = |samples[i + 1] − samples[i]|`, the same bits as the distances
-    /// `violation_of` computes: `a − b` is exactly `−(b − a)`).
+    /// `ψ` of `samples`, with `beside(i)` the length of the (one or two) polyline segments
+    /// that meet at sample `i`, twice its arc-length weight.
     ///
     /// Stops as soon as the partial sum exceeds `limit` (every term is ≥ 0, so the total would
     /// too) and returns that partial sum; `limit = ∞` computes the whole sum.
     #[inline]
-    fn violation_with_segments(&self, samples: &[Vec2], seg: &[f64], limit: f64) -> f64 {
+    fn violation_weighted(
+        &self,
+        samples: &[Vec2],
+        beside: impl Fn(usize) -> f64,
+        limit: f64,
+    ) -> f64 {
         let mut psi = 0.0;
         for (i, &p) in samples.iter().enumerate() {
             let cand = self.grid.candidates(p);
@@ -285,9 +267,10 @@ impl PathProblem {
                 }
             }
             if t > 0.0 {
-                let before = if i > 0 { seg[i - 1] } else { 0.0 };
-                let after = seg.get(i).copied().unwrap_or(0.0);
-                psi += (t * 0.5 * (before + after)).max(f64::MIN_POSITIVE);
+                // Arc-length weight: half the polyline segments on either side of the sample
+                // (deviation from eq. vio/vio2, see the crate README). Floored so that an
+                // infeasible sample always counts.
+                psi += (t * 0.5 * beside(i)).max(f64::MIN_POSITIVE);
                 if psi > limit {
                     return psi;
                 }
@@ -338,7 +321,12 @@ impl PathProblem {
             Some(inc) => inc.violation,
             None => f64::INFINITY,
         };
-        let violation = self.violation_with_segments(out, seg, limit);
+        // The same bits as `violation_of`'s distances: `a − b` is exactly `−(b − a)`.
+        let beside = |i: usize| {
+            let before = if i > 0 { seg[i - 1] } else { 0.0 };
+            before + seg.get(i).copied().unwrap_or(0.0)
+        };
+        let violation = self.violation_weighted(out, beside, limit);
         Ok(Evaluation {
             objective: length,
             violation,

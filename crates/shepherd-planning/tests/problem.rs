@@ -147,6 +147,11 @@ fn stage1_counts_sheep_and_obstacles() {
 #[test]
 fn construction_errors() {
     let ok = PathConfig::default();
+    let shape = |waypoints, samples| PathConfig {
+        waypoints,
+        samples,
+        ..ok
+    };
     let s = v(1.0, 1.0);
     let t = v(90.0, 90.0);
     let bad_bounds = FieldBounds::new(v(0.0, 0.0), v(0.0, 10.0));
@@ -163,48 +168,15 @@ fn construction_errors() {
         Err(ProblemError::EndpointOutside("target"))
     );
     assert_eq!(
-        PathProblem::new(
-            s,
-            t,
-            &[],
-            0.0,
-            FIELD,
-            PathConfig {
-                waypoints: 0,
-                samples: 100,
-                ..PathConfig::default()
-            }
-        ),
+        PathProblem::new(s, t, &[], 0.0, FIELD, shape(0, 100)),
         Err(ProblemError::NoWaypoints)
     );
     assert!(matches!(
-        PathProblem::new(
-            s,
-            t,
-            &[],
-            0.0,
-            FIELD,
-            PathConfig {
-                waypoints: 3,
-                samples: 1,
-                ..PathConfig::default()
-            }
-        ),
+        PathProblem::new(s, t, &[], 0.0, FIELD, shape(3, 1)),
         Err(ProblemError::Samples { got: 1, .. })
     ));
     assert!(matches!(
-        PathProblem::new(
-            s,
-            t,
-            &[],
-            0.0,
-            FIELD,
-            PathConfig {
-                waypoints: 3,
-                samples: 100_000,
-                ..PathConfig::default()
-            }
-        ),
+        PathProblem::new(s, t, &[], 0.0, FIELD, shape(3, 100_000)),
         Err(ProblemError::Samples { .. })
     ));
     let zero = Circle::new(v(5.0, 5.0), 0.0);

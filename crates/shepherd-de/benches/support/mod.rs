@@ -29,7 +29,3 @@ pub(crate) fn paper_de() -> De {
         .build()
         .expect("valid settings")
 }
-
-/// Trials per run: 30 × 150.
-#[allow(dead_code)] // used by de_overhead, not by icount
-pub(crate) const TRIALS: u64 = 30 * 150;

@@ -1,9 +1,9 @@
 //! The tangent visibility graph and Dijkstra's search over it.
 
 use super::path::{ExactPath, PathPiece};
-use super::tangent::{bitangents, point_tangents, segment_distance, OnCircle};
+use super::tangent::{bitangents, point_tangents, OnCircle};
 use shepherd_geom::math::Vec2;
-use shepherd_geom::Circle;
+use shepherd_geom::{point_segment_distance, Circle};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::TAU;
@@ -131,7 +131,7 @@ impl<'a> Graph<'a> {
     fn segment_free(&self, a: Vec2, b: Vec2) -> bool {
         self.circles
             .iter()
-            .all(|c| segment_distance(a, b, c.center) >= c.radius - eps(c.radius))
+            .all(|c| point_segment_distance(c.center, a, b) >= c.radius - eps(c.radius))
     }
 
     fn try_segment(&mut self, a: usize, b: usize) {

@@ -64,18 +64,6 @@ pub(crate) fn bitangents(a: &Circle, b: &Circle) -> impl Iterator<Item = (OnCirc
     out.into_iter().flatten()
 }
 
-/// Distance from `c` to the segment `[a, b]`.
-pub(crate) fn segment_distance(a: Vec2, b: Vec2, c: Vec2) -> f64 {
-    let ab = b - a;
-    let len2 = ab.length_squared();
-    let t = if len2 > 0.0 {
-        ((c - a).dot(ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a + t * ab).distance(c)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -114,8 +102,10 @@ mod tests {
         assert_eq!(bitangents(&a, &circle(0.5, 0.0, 1.0)).count(), 0);
     }
 
+    /// The segment distance the visibility graph tests its segments with.
     #[test]
     fn segment_distance_cases() {
+        let segment_distance = |a, b, c| shepherd_geom::point_segment_distance(c, a, b);
         let a = Vec2::ZERO;
         let b = Vec2::new(10.0, 0.0);
         assert!((segment_distance(a, b, Vec2::new(5.0, 3.0)) - 3.0).abs() < 1e-12);

@@ -256,7 +256,7 @@ impl Unswdst1Config {
             return Err(invalid("waypoints", "at least one way-point is needed"));
         }
         if !(2..=MAX_SAMPLES).contains(&self.samples) {
-            return Err(invalid("samples", "must be in 2..=512"));
+            return Err(invalid("samples", &format!("must be in 2..={MAX_SAMPLES}")));
         }
         let positive = [
             ("safety_radius", self.safety_radius),

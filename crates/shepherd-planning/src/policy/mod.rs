@@ -282,13 +282,20 @@ fn including(b: FieldBounds, p: Vec2) -> FieldBounds {
     FieldBounds::new(b.min.min(p), b.max.max(p))
 }
 
-/// The obstacles a path problem accepts (a zero-radius obstacle excludes nothing).
-fn solid(obstacles: &[Circle]) -> Vec<Circle> {
+/// The obstacles grown by `clearance` (0: as they are), less those left without area (a path
+/// problem rejects them, and they exclude nothing).
+fn inflate(obstacles: &[Circle], clearance: f64) -> Vec<Circle> {
     obstacles
         .iter()
-        .copied()
-        .filter(|o| o.radius > 0.0)
+        .filter(|o| o.radius + clearance > 0.0)
+        .map(|o| Circle::new(o.center, o.radius + clearance))
         .collect()
+}
+
+/// Whether some sheep is strictly within `r` of `p`.
+fn sheep_within(sheep: &[Vec2], p: Vec2, r: f64) -> bool {
+    let r2 = r * r;
+    sheep.iter().any(|q| q.distance_squared(p) < r2)
 }
 
 /// Distance from `p` to the nearest obstacle boundary (negative inside; +∞ without obstacles).
@@ -311,7 +318,12 @@ impl Unswdst1Policy {
         if !field.is_valid() {
             return Err(PolicyError::InvalidBounds);
         }
-        Ok(Self {
+        Ok(Self::fresh(config, field))
+    }
+
+    /// A policy that has not decided yet, with checked settings.
+    fn fresh(config: Unswdst1Config, field: FieldBounds) -> Self {
+        Self {
             planner: config.planner(),
             config,
             bounds: field,
@@ -324,7 +336,7 @@ impl Unswdst1Policy {
             last_stage1: None,
             last_stage2: None,
             stats: Unswdst1Stats::default(),
-        })
+        }
     }
 
     /// The settings.
@@ -435,9 +447,7 @@ impl Unswdst1Policy {
             return Some(cmd);
         }
         let cmd = w.unswdst_command();
-        let r2 = s.safety_radius * s.safety_radius;
-        let in_contact = w.sheep.iter().any(|q| q.distance_squared(dog) < r2);
-        if in_contact && cmd.mode == DogMode::Driving {
+        if cmd.mode == DogMode::Driving && sheep_within(w.sheep, dog, s.safety_radius) {
             return None;
         }
         self.stats.fallback_steps += 1;
@@ -451,9 +461,7 @@ impl Unswdst1Policy {
         p: &Tracked,
         i: usize,
     ) -> Option<Trigger> {
-        let r2 = s.safety_radius * s.safety_radius;
-        let end = p.end();
-        if w.sheep.iter().any(|q| q.distance_squared(end) < r2) {
+        if sheep_within(w.sheep, p.end(), s.safety_radius) {
             return Some(Trigger::EndInvalid);
         }
         let inner = (s.safety_radius - self.config.path_slack).max(0.0);
@@ -480,17 +488,12 @@ impl Unswdst1Policy {
     ) -> Option<Tracked> {
         let dog = w.dogs[0];
         let r = s.safety_radius;
-        if w.sheep.iter().any(|q| q.distance_squared(dog) < r * r) {
+        if sheep_within(w.sheep, dog, r) {
             self.stats.dog_in_safety_circle += 1;
             return None;
         }
         let c = s.obstacle_clearance;
-        let inflated: Vec<Circle> = w
-            .obstacles
-            .iter()
-            .filter(|o| o.radius + c > 0.0)
-            .map(|o| Circle::new(o.center, o.radius + c))
-            .collect();
+        let inflated = inflate(w.obstacles, c);
         let rule = DrivingPointRule {
             safety_radius: r,
             margin: self.config.driving_margin,
@@ -515,7 +518,7 @@ impl Unswdst1Policy {
         let bounds = including(including(grown, dog), pd);
         let mut attempts = vec![inflated];
         if c > 0.0 {
-            attempts.push(solid(w.obstacles));
+            attempts.push(inflate(w.obstacles, 0.0));
         }
         for obstacles in attempts {
             // `stage1_restarts` independent DE runs; the best under the feasibility order
@@ -524,14 +527,9 @@ impl Unswdst1Policy {
             for _ in 0..self.config.stage1_restarts {
                 let seed = rng.random::<u64>();
                 let report =
-                    match plan_stage1(dog, pd, w.sheep, r, &obstacles, bounds, &self.planner, seed)
-                    {
-                        Ok(report) => report,
-                        Err(_) => {
-                            self.stats.plan_errors += 1;
-                            return None;
-                        }
-                    };
+                    plan_stage1(dog, pd, w.sheep, r, &obstacles, bounds, &self.planner, seed)
+                        .inspect_err(|_| self.stats.plan_errors += 1)
+                        .ok()?;
                 self.stats.stage1_plans += 1;
                 let better = best.as_ref().is_none_or(|(_, b)| {
                     feasibility_cmp(&evaluation(&report), &evaluation(b)).is_lt()
@@ -589,15 +587,11 @@ impl Unswdst1Policy {
     fn make_stage2(&mut self, w: &WorldView<'_>, r: f64, rng: &mut ChaCha8Rng) -> Option<Tracked> {
         let goal = w.goal.region.center;
         let bounds = including(including(self.bounds, w.gcm), goal);
-        let obstacles = solid(w.obstacles);
+        let obstacles = inflate(w.obstacles, 0.0);
         let seed = rng.random::<u64>();
-        let report = match plan_stage2(w.gcm, goal, &obstacles, r, bounds, &self.planner, seed) {
-            Ok(report) => report,
-            Err(_) => {
-                self.stats.plan_errors += 1;
-                return None;
-            }
-        };
+        let report = plan_stage2(w.gcm, goal, &obstacles, r, bounds, &self.planner, seed)
+            .inspect_err(|_| self.stats.plan_errors += 1)
+            .ok()?;
         self.stats.stage2_plans += 1;
         if !report.is_feasible() {
             self.stats.stage2_infeasible += 1;
@@ -695,15 +689,7 @@ impl HerdingPolicy for Unswdst1Policy {
     }
 
     fn reset(&mut self) {
-        self.stage = PlanStage::Stage1;
-        self.stage1_path = None;
-        self.last_stage1_attempt = None;
-        self.stage2_path = None;
-        self.stage2_radius = 0.0;
-        self.last_stage2_attempt = None;
-        self.last_stage1 = None;
-        self.last_stage2 = None;
-        self.stats = Unswdst1Stats::default();
+        *self = Self::fresh(self.config.clone(), self.bounds);
     }
 
     fn name(&self) -> &str {
