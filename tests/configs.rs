@@ -5,15 +5,33 @@ use shepherd::experiments::builtin::{builtin, BUILTIN_CONFIGS};
 use shepherd::experiments::Scenario;
 use std::path::Path;
 
+/// Every `.toml` under `configs/` (one level of sub-folders, e.g. `configs/authors/`).
 fn config_files() -> Vec<std::path::PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let p = entry.unwrap().path();
+        if p.is_dir() {
+            for sub in std::fs::read_dir(&p).unwrap() {
+                files.push(sub.unwrap().path());
+            }
+        } else {
+            files.push(p);
+        }
+    }
+    files.retain(|p| p.extension().is_some_and(|e| e == "toml"));
     files.sort();
     files
+}
+
+/// The file's name relative to `configs/` (`table1.toml`, `authors/table1.toml`).
+fn config_name(path: &Path) -> String {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
+    path.strip_prefix(&dir)
+        .unwrap()
+        .to_str()
+        .unwrap()
+        .replace('\\', "/")
 }
 
 #[test]
@@ -39,7 +57,8 @@ fn every_config_loads_and_validates() {
 fn embedded_configs_are_the_committed_files() {
     let files = config_files();
     for path in &files {
-        let name = path.file_name().unwrap().to_str().unwrap();
+        let name = config_name(path);
+        let name = name.as_str();
         let text = std::fs::read_to_string(path).unwrap();
         let embedded = BUILTIN_CONFIGS
             .iter()
@@ -49,4 +68,7 @@ fn embedded_configs_are_the_committed_files() {
         assert_eq!(builtin(name).unwrap(), Scenario::load(path).unwrap());
     }
     assert_eq!(BUILTIN_CONFIGS.len(), files.len());
+    assert!(files
+        .iter()
+        .any(|p| config_name(p) == "authors/table1.toml"));
 }

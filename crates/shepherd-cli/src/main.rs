@@ -6,10 +6,12 @@
 use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use shepherd_experiments::builtin::PaperModel;
 use shepherd_experiments::{
     plan_initial, planner_quality, prepare_output_dir, report_markdown, run_seed, run_tables,
-    run_with_seed, table1_plan, table2_paced_plan, table2_plan, trajectory_csv, trajectory_svg,
-    write_atomic, write_figures, Scenario, TablePlan, Timings,
+    run_with_seed, table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan,
+    table2_plan, table2_plan_for, trajectory_csv, trajectory_svg, write_atomic, write_figures,
+    Scenario, TablePlan, Timings,
 };
 use shepherd_flock::Trajectory;
 use shepherd_planning::PlanStage;
@@ -284,12 +286,21 @@ fn cmd_reproduce(table: Option<TableArg>, runs: Option<usize>, out: &Path) -> Re
     }
     prepare_output_dir(out)?;
     let plans: Vec<TablePlan> = match table {
-        Some(TableArg::Table1) => vec![table1_plan(runs)?],
-        Some(TableArg::Table2) => vec![table2_plan(runs)?],
+        Some(TableArg::Table1) => vec![
+            table1_plan(runs)?,
+            table1_plan_for(PaperModel::Authors, runs)?,
+        ],
+        Some(TableArg::Table2) => vec![
+            table2_plan(runs)?,
+            table2_plan_for(PaperModel::Authors, runs)?,
+        ],
         None => vec![
             table1_plan(runs)?,
             table2_plan(runs)?,
             table2_paced_plan(runs)?,
+            table1_plan_for(PaperModel::Authors, runs)?,
+            table2_plan_for(PaperModel::Authors, runs)?,
+            table2_other_pace_plan(PaperModel::Authors, runs)?,
         ],
     };
     let total: usize = plans.iter().map(TablePlan::total_runs).sum();

@@ -18,7 +18,60 @@ pub const BUILTIN_CONFIGS: &[(&str, &str)] = &[
         "table2-13-large.toml",
         include_str!("../../../configs/table2-13-large.toml"),
     ),
+    (
+        "authors/table1.toml",
+        include_str!("../../../configs/authors/table1.toml"),
+    ),
+    (
+        "authors/table2-6-small.toml",
+        include_str!("../../../configs/authors/table2-6-small.toml"),
+    ),
+    (
+        "authors/table2-6-large.toml",
+        include_str!("../../../configs/authors/table2-6-large.toml"),
+    ),
+    (
+        "authors/table2-13-large.toml",
+        include_str!("../../../configs/authors/table2-13-large.toml"),
+    ),
 ];
+
+/// Which herding model a set of the paper's tables runs: the built-in configs of
+/// `configs/` (Strömbom's parameters) or of `configs/authors/` (the authors' model).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PaperModel {
+    /// `configs/*.toml`: Strömbom 2014's published parameters.
+    Strombom,
+    /// `configs/authors/*.toml`: the paper's authors' MATLAB model
+    /// (`shepherd_flock::ModelKind::Authors`).
+    Authors,
+}
+
+impl PaperModel {
+    /// The folder of its files within `configs/` (`""` or `"authors/"`).
+    pub fn dir(&self) -> &'static str {
+        match self {
+            PaperModel::Strombom => "",
+            PaperModel::Authors => "authors/",
+        }
+    }
+
+    /// The prefix of its tables' ids (`""` or `"authors-"`).
+    pub fn id_prefix(&self) -> &'static str {
+        match self {
+            PaperModel::Strombom => "",
+            PaperModel::Authors => "authors-",
+        }
+    }
+
+    /// A name for titles.
+    pub fn title(&self) -> &'static str {
+        match self {
+            PaperModel::Strombom => "Strömbom's parameters",
+            PaperModel::Authors => "the authors' model",
+        }
+    }
+}
 
 /// Table 2's obstacle layouts as the paper names them (`paper::TABLE2`'s first column), with
 /// their embedded files.
@@ -46,7 +99,15 @@ pub fn builtin(file_name: &str) -> Result<Scenario, ScenarioError> {
 /// # Errors
 /// As [`builtin`].
 pub fn table1() -> Result<Scenario, ScenarioError> {
-    builtin("table1.toml")
+    table1_for(PaperModel::Strombom)
+}
+
+/// The scenario of Table 1 under `model`.
+///
+/// # Errors
+/// As [`builtin`].
+pub fn table1_for(model: PaperModel) -> Result<Scenario, ScenarioError> {
+    builtin(&format!("{}table1.toml", model.dir()))
 }
 
 /// The scenario of one Table 2 layout, by the paper's name (`"6 small"`, `"6 large"`,
@@ -55,11 +116,19 @@ pub fn table1() -> Result<Scenario, ScenarioError> {
 /// # Errors
 /// An unknown layout name, or as [`builtin`].
 pub fn table2(layout: &str) -> Result<Scenario, ScenarioError> {
+    table2_for(PaperModel::Strombom, layout)
+}
+
+/// The scenario of one Table 2 layout under `model`.
+///
+/// # Errors
+/// An unknown layout name, or as [`builtin`].
+pub fn table2_for(model: PaperModel, layout: &str) -> Result<Scenario, ScenarioError> {
     let file = TABLE2_LAYOUTS
         .iter()
         .find(|(name, _)| *name == layout)
         .map_or(layout, |(_, f)| *f);
-    builtin(file)
+    builtin(&format!("{}{file}", model.dir()))
 }
 
 #[cfg(test)]
@@ -77,5 +146,22 @@ mod tests {
             assert_eq!(s.dog_start, shepherd_flock::Vec2::ZERO);
         }
         assert!(builtin("nope.toml").is_err());
+        for (layout, _) in TABLE2_LAYOUTS {
+            let a = table2_for(PaperModel::Authors, layout).unwrap();
+            let s = table2(layout).unwrap();
+            assert_eq!(a.model.kind, shepherd_flock::ModelKind::Authors);
+            assert_eq!(
+                (a.obstacles.clone(), a.flock, a.dog_start),
+                (s.obstacles, s.flock, s.dog_start)
+            );
+            // round(√20) = 4.
+            assert_eq!(a.goal.radius.to_bits(), 4.0f64.to_bits());
+        }
+        let a = table1_for(PaperModel::Authors).unwrap();
+        assert_eq!(a.model.kind, shepherd_flock::ModelKind::Authors);
+        assert_eq!(
+            a.dog_offset_from_flock,
+            Some(shepherd_flock::Vec2::splat(20.0))
+        );
     }
 }

@@ -41,6 +41,6 @@ pub use scenario::{
 };
 pub use stats::StepStats;
 pub use tables::{
-    run_tables, table1_plan, table2_paced_plan, table2_plan, ExperimentError, ReproTable,
-    TableCell, TablePlan, TableRow,
+    run_tables, table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan,
+    table2_plan, table2_plan_for, ExperimentError, ReproTable, TableCell, TablePlan, TableRow,
 };

@@ -88,8 +88,8 @@ pub fn initial_setup(scenario: &Scenario, seed: u64) -> Result<Setup, RunError> 
         .map_err(|e| RunError::new(scenario, 0, e.to_string()))?;
     Ok(Setup {
         params: scenario.model.clone(),
+        dogs: vec![scenario.dog_start_for(&sheep)],
         sheep,
-        dogs: vec![scenario.dog_start],
         obstacles: scenario.obstacles.clone(),
         field: scenario.field.to_field(),
         goal: Goal {

@@ -17,7 +17,7 @@
 //!
 //! [goal]
 //! center = [50.0, 50.0]
-//! radius = 15.0
+//! radius = 15.0               # or "round_sqrt_n": round(√N), the authors' model's rule
 //! criterion = "all_sheep"     # or "gcm"; optional, default "all_sheep"
 //! max_steps = 2000            # optional, default shepherd_flock::default_step_cap(n)
 //!
@@ -27,21 +27,23 @@
 //! spawn_max = [350.0, 350.0]
 //!
 //! [dog]
-//! start = [400.0, 400.0]
+//! start = [400.0, 400.0]      # or, instead, offset_from_flock = [dx, dy]: the dog starts at
+//!                             #  (max sheep x + dx, max sheep y + dy) of the spawned flock
 //!
 //! [[obstacles]]               # any number, or `obstacles = [{ center = [..], radius = .. }]`
 //! center = [200.0, 150.0]
 //! radius = 10.0
 //!
-//! [model]                     # optional: any field of shepherd_flock::ModelParams
-//! sheep_dog_range = 65.0
+//! [model]                     # optional: any field of shepherd_flock::ModelParams that
+//! kind = "strombom"           #  its kind reads ("strombom", default, or "authors", whose
+//! sheep_dog_range = 65.0      #  defaults are ModelParams::authors())
 //!
 //! [planner]                   # optional: the UNSWDST1 policy's settings, any field of
 //! population = 30             #  shepherd_planning::Unswdst1Config
 //! ```
 
 use serde::{Deserialize, Serialize};
-use shepherd_flock::{default_step_cap, Circle, ModelParams, SuccessCriterion, Vec2};
+use shepherd_flock::{default_step_cap, Circle, ModelKind, ModelParams, SuccessCriterion, Vec2};
 use shepherd_planning::{FieldBounds, PolicyError, Unswdst1Config};
 use std::collections::BTreeMap;
 use std::fmt;
@@ -193,13 +195,41 @@ impl FieldSpec {
     }
 }
 
+/// How the goal radius follows the flock size.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GoalRadiusRule {
+    /// `round(√N)`, halves away from zero (MATLAB's `round`): the authors' model's
+    /// `GoalRadius = round(sqrt(NumberOfSheep), 0)` (MatlabShepherding, `Testing.m`).
+    RoundSqrtN,
+}
+
+impl GoalRadiusRule {
+    /// The radius for a flock of `n` sheep.
+    pub fn radius(&self, n: usize) -> f64 {
+        match self {
+            GoalRadiusRule::RoundSqrtN => (n as f64).sqrt().round(),
+        }
+    }
+
+    /// The name used in files.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            GoalRadiusRule::RoundSqrtN => "round_sqrt_n",
+        }
+    }
+}
+
 /// The goal: region, success criterion and step cap.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GoalSpec {
     /// Centre of the goal region (the dog drives towards it).
     pub center: Vec2,
-    /// Radius of the goal region.
+    /// Radius of the goal region (with a `radius_rule`, the rule's value for the flock's N;
+    /// [`Scenario::with_n`] keeps it so).
     pub radius: f64,
+    /// If set, the radius follows N by this rule.
+    pub radius_rule: Option<GoalRadiusRule>,
     /// What "the flock is at the goal" means.
     pub criterion: SuccessCriterion,
     /// Step cap; `None` = [`default_step_cap`] of the flock size.
@@ -280,8 +310,12 @@ pub struct Scenario {
     pub goal: GoalSpec,
     /// The flock.
     pub flock: FlockSpec,
-    /// The dog's start.
+    /// The dog's start; with `dog_offset_from_flock`, the nominal start (the offset from the
+    /// spawn rectangle's upper corner, the farthest the dog can start).
     pub dog_start: Vec2,
+    /// If set, the dog starts at `(max sheep x, max sheep y) + offset` of the spawned flock
+    /// (the authors' rule, `MultiSheepSingleSheepdog.m`); see [`Scenario::dog_start_for`].
+    pub dog_offset_from_flock: Option<Vec2>,
     /// Circular obstacles.
     pub obstacles: Vec<Circle>,
     /// Model parameters (defaults overridden by the `[model]` section).
@@ -309,11 +343,30 @@ impl Scenario {
         FieldBounds::new(self.field.min, self.field.max)
     }
 
-    /// The same scenario with `n` sheep.
+    /// The same scenario with `n` sheep (and the goal radius its rule gives, if any).
     pub fn with_n(&self, n: usize) -> Self {
         let mut s = self.clone();
         s.flock.n = n;
+        if let Some(rule) = s.goal.radius_rule {
+            s.goal.radius = rule.radius(n);
+        }
         s
+    }
+
+    /// Where the dog starts when the flock spawned at `sheep`: `dog_start`, or with
+    /// `dog_offset_from_flock` the offset from the sheep's largest coordinates.
+    pub fn dog_start_for(&self, sheep: &[Vec2]) -> Vec2 {
+        match self.dog_offset_from_flock {
+            None => self.dog_start,
+            Some(offset) => {
+                let max = sheep
+                    .iter()
+                    .copied()
+                    .reduce(Vec2::max)
+                    .unwrap_or(self.flock.spawn_max);
+                max + offset
+            }
+        }
     }
 
     /// The same scenario with another policy.
@@ -416,6 +469,21 @@ impl Scenario {
             ));
         }
         positive("goal.radius", g.radius)?;
+        if let Some(rule) = g.radius_rule {
+            let want = rule.radius(self.flock.n);
+            if g.radius.to_bits() != want.to_bits() {
+                return Err(Issue::new(
+                    "goal.radius",
+                    format!(
+                        "is {} but the rule {} gives {want} for n = {}",
+                        g.radius,
+                        rule.as_str(),
+                        self.flock.n
+                    ),
+                    "set the radius with Scenario::with_n, or drop the rule",
+                ));
+            }
+        }
         if g.max_steps == Some(0) {
             return Err(Issue::new(
                 "goal.max_steps",
@@ -465,6 +533,20 @@ impl Scenario {
                         rect(f.min, f.max)
                     ),
                     "keep the spawn rectangle inside the field",
+                ));
+            }
+        }
+        if let Some(off) = self.dog_offset_from_flock {
+            finite_point("dog.offset_from_flock", off)?;
+            if self.dog_start != fl.spawn_max + off {
+                return Err(Issue::new(
+                    "dog.start",
+                    format!(
+                        "is {} but with offset_from_flock the nominal start is spawn_max + offset = {}",
+                        pt(self.dog_start),
+                        pt(fl.spawn_max + off)
+                    ),
+                    "set dog_start to flock.spawn_max + offset",
                 ));
             }
         }
@@ -534,7 +616,7 @@ impl Scenario {
                 format!(
                     "remove it for the default, {}",
                     default_entry(
-                        ModelParams::default(),
+                        ModelParams::for_kind(self.model.kind),
                         e.field,
                         "see ModelParams",
                         "see ModelParams"
@@ -570,12 +652,17 @@ impl Scenario {
     /// The scenario as a TOML file that [`Scenario::from_toml_str`] reads back to an equal
     /// scenario. Only model parameters that differ from the defaults are written.
     pub fn to_toml_string(&self) -> String {
-        let defaults = toml::Value::try_from(ModelParams::default()).ok();
+        let kind = self.model.kind;
+        let defaults = toml::Value::try_from(ModelParams::for_kind(kind)).ok();
         let ours = toml::Value::try_from(self.model.clone()).ok();
         let mut model = toml::Table::new();
         if let (Some(toml::Value::Table(d)), Some(toml::Value::Table(o))) = (defaults, ours) {
+            let keys = ModelParams::keys(kind);
             for (k, v) in o {
-                if d.get(&k) != Some(&v) {
+                // `kind` is written whenever it is not the default; so is every key the kind
+                // reads that differs from the kind's default.
+                let differs = d.get(&k) != Some(&v) || k == "kind" && kind != ModelKind::Strombom;
+                if keys.contains(&k.as_str()) && differs {
                     model.insert(k, v);
                 }
             }
@@ -593,7 +680,10 @@ impl Scenario {
             },
             goal: OutGoal {
                 center: arr(self.goal.center),
-                radius: self.goal.radius,
+                radius: match self.goal.radius_rule {
+                    Some(rule) => toml::Value::String(rule.as_str().into()),
+                    None => toml::Value::Float(self.goal.radius),
+                },
                 criterion: self.goal.criterion,
                 max_steps: self.goal.max_steps,
             },
@@ -602,8 +692,15 @@ impl Scenario {
                 spawn_min: arr(self.flock.spawn_min),
                 spawn_max: arr(self.flock.spawn_max),
             },
-            dog: OutDog {
-                start: arr(self.dog_start),
+            dog: match self.dog_offset_from_flock {
+                None => OutDog {
+                    start: Some(arr(self.dog_start)),
+                    offset_from_flock: None,
+                },
+                Some(off) => OutDog {
+                    start: None,
+                    offset_from_flock: Some(arr(off)),
+                },
             },
             model,
             planner: self.planner.clone(),
@@ -708,7 +805,7 @@ struct FileField {
 #[serde(deny_unknown_fields)]
 struct FileGoal {
     center: Point,
-    radius: Spanned<f64>,
+    radius: Spanned<FileRadius>,
     #[serde(default)]
     criterion: SuccessCriterion,
     max_steps: Option<Spanned<i64>>,
@@ -722,10 +819,19 @@ struct FileFlock {
     spawn_max: Point,
 }
 
+/// `radius = 15.0` or `radius = "round_sqrt_n"`.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum FileRadius {
+    Value(f64),
+    Rule(GoalRadiusRule),
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct FileDog {
-    start: Point,
+    start: Option<Point>,
+    offset_from_flock: Option<Point>,
 }
 
 #[derive(Deserialize)]
@@ -761,7 +867,7 @@ struct OutField {
 #[derive(Serialize)]
 struct OutGoal {
     center: [f64; 2],
-    radius: f64,
+    radius: toml::Value,
     criterion: SuccessCriterion,
     #[serde(skip_serializing_if = "Option::is_none")]
     max_steps: Option<u64>,
@@ -776,7 +882,10 @@ struct OutFlock {
 
 #[derive(Serialize)]
 struct OutDog {
-    start: [f64; 2],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    start: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    offset_from_flock: Option<[f64; 2]>,
 }
 
 #[derive(Serialize)]
@@ -865,7 +974,30 @@ impl FileScenario {
         put("flock.spawn_min", flock.spawn_min.span());
         put("flock.spawn_max", flock.spawn_max.span());
         let n = count(text, origin, "flock.n", &flock.n, 1, "set n = 1 or more")? as usize;
-        put("dog.start", self.dog.get_ref().start.span());
+        let dog = self.dog.get_ref();
+        let spawn_max = v2(&flock.spawn_max);
+        let (dog_start, dog_offset_from_flock) = match (&dog.start, &dog.offset_from_flock) {
+            (Some(start), None) => {
+                put("dog.start", start.span());
+                (v2(start), None)
+            }
+            (None, Some(off)) => {
+                put("dog.offset_from_flock", off.span());
+                put("dog.start", off.span());
+                (spawn_max + v2(off), Some(v2(off)))
+            }
+            (start, _) => {
+                let span = start.as_ref().map_or(self.dog.span(), |s| s.span());
+                return Err(ScenarioError {
+                    origin: origin.into(),
+                    line: Some(line_of(text, span.start)),
+                    field: "dog".into(),
+                    message: "give exactly one of `start` and `offset_from_flock`".into(),
+                    hint: "e.g. start = [150.0, 150.0]".into(),
+                    kind: ErrorKind::Syntax,
+                });
+            }
+        };
         let mut obstacles = Vec::with_capacity(self.obstacles.len());
         for (i, o) in self.obstacles.iter().enumerate() {
             put(&format!("obstacles[{i}]"), o.span());
@@ -911,7 +1043,14 @@ impl FileScenario {
             },
             goal: GoalSpec {
                 center: v2(&goal.center),
-                radius: *goal.radius.get_ref(),
+                radius: match goal.radius.get_ref() {
+                    FileRadius::Value(r) => *r,
+                    FileRadius::Rule(rule) => rule.radius(n),
+                },
+                radius_rule: match goal.radius.get_ref() {
+                    FileRadius::Value(_) => None,
+                    FileRadius::Rule(rule) => Some(*rule),
+                },
                 criterion: goal.criterion,
                 max_steps,
             },
@@ -920,7 +1059,8 @@ impl FileScenario {
                 spawn_min: v2(&flock.spawn_min),
                 spawn_max: v2(&flock.spawn_max),
             },
-            dog_start: v2(&self.dog.get_ref().start),
+            dog_start,
+            dog_offset_from_flock,
             obstacles,
             model,
             policy: *self.policy.get_ref(),
@@ -931,15 +1071,13 @@ impl FileScenario {
 }
 
 /// Defaults overridden key by key, so that an unknown key or a wrong type is reported at its
-/// own line.
+/// own line. `kind` (if given) is read first: it picks the defaults
+/// ([`ModelParams::for_kind`]) and the keys that may follow ([`ModelParams::keys`]).
 fn model_params(
     text: &str,
     origin: &str,
     overrides: &BTreeMap<Spanned<String>, Spanned<toml::Value>>,
 ) -> Result<ModelParams, ScenarioError> {
-    let Ok(toml::Value::Table(defaults)) = toml::Value::try_from(ModelParams::default()) else {
-        return Ok(ModelParams::default());
-    };
     let err = |span: Range<usize>, key: &str, message: String, hint: String| ScenarioError {
         origin: origin.into(),
         line: Some(line_of(text, span.start)),
@@ -948,15 +1086,39 @@ fn model_params(
         hint,
         kind: ErrorKind::Syntax,
     };
+    let kind = match overrides.iter().find(|(k, _)| k.get_ref() == "kind") {
+        None => ModelKind::default(),
+        Some((_, v)) => v.get_ref().clone().try_into::<ModelKind>().map_err(|_| {
+            err(
+                v.span(),
+                "kind",
+                format!("unknown model kind {}", v.get_ref()),
+                "use kind = \"strombom\" or kind = \"authors\"".into(),
+            )
+        })?,
+    };
+    let base = ModelParams::for_kind(kind);
+    let Ok(toml::Value::Table(defaults)) = toml::Value::try_from(base.clone()) else {
+        return Ok(base);
+    };
+    let known = ModelParams::keys(kind);
     let mut merged = defaults.clone();
     for (k, v) in overrides {
         let key = k.get_ref();
-        let Some(default) = defaults.get(key) else {
-            let known: Vec<&str> = defaults.keys().map(String::as_str).collect();
+        let default = defaults.get(key).filter(|_| known.contains(&key.as_str()));
+        let Some(default) = default else {
+            let what = if defaults.contains_key(key) {
+                format!(
+                    "model parameter `{key}` is not read by kind = \"{}\"",
+                    kind.as_str()
+                )
+            } else {
+                format!("unknown model parameter `{key}`")
+            };
             return Err(err(
                 k.span(),
                 key,
-                format!("unknown model parameter `{key}`"),
+                what,
                 format!("remove it, or use one of: {}", known.join(", ")),
             ));
         };
@@ -1166,6 +1328,73 @@ neighbours = "all_others"
 
     fn err(text: &str) -> ScenarioError {
         Scenario::from_toml_str(text, "configs/x.toml").unwrap_err()
+    }
+
+    #[test]
+    fn the_authors_model_takes_its_own_defaults_and_keys() {
+        let text = GOOD.replace(
+            "[model]\ninertia_weight = 0.4\nneighbours = \"all_others\"",
+            "[model]\nkind = \"authors\"\ncohesion_range = 25.0",
+        );
+        let s = Scenario::from_toml_str(&text, "a.toml").unwrap();
+        assert_eq!(s.model.kind, ModelKind::Authors);
+        assert_eq!(s.model.cohesion_range.to_bits(), 25.0f64.to_bits());
+        // Unset keys take the authors' defaults, not Strömbom's.
+        assert_eq!(s.model.sheep_sheep_range.to_bits(), 0.4f64.to_bits());
+        assert_eq!(s.model.dog_step.to_bits(), 2.0f64.to_bits());
+        // Round trip keeps the kind and the override.
+        let back = Scenario::from_toml_str(&s.to_toml_string(), "a.toml").unwrap();
+        assert_eq!(back, s);
+        // A Strömbom-only key under the authors' kind is an error at its line.
+        let bad = text.replace("cohesion_range = 25.0", "neighbours = \"all_others\"");
+        let e = err(&bad);
+        assert_eq!(e.field(), "model.neighbours");
+        assert!(
+            e.message().contains("not read by kind = \"authors\""),
+            "{e}"
+        );
+        assert_eq!(
+            e.line(),
+            Some(line_of(&bad, bad.find("neighbours").unwrap()))
+        );
+        // And an authors-only key under Strömbom's.
+        let e = err(&GOOD.replace("inertia_weight = 0.4", "cohesion_range = 3.0"));
+        assert_eq!(e.field(), "model.cohesion_range");
+        // An unknown kind.
+        let e = err(&text.replace("kind = \"authors\"", "kind = \"vicsek\""));
+        assert_eq!(e.field(), "model.kind");
+        assert!(e.hint().contains("authors"), "{e}");
+    }
+
+    #[test]
+    fn goal_radius_rule_and_dog_offset() {
+        let text = GOOD
+            .replace(
+                "radius = 15.0\ncriterion",
+                "radius = \"round_sqrt_n\"\ncriterion",
+            )
+            .replace("start = [150.0, 150.0]", "offset_from_flock = [20.0, 20.0]");
+        let s = Scenario::from_toml_str(&text, "r.toml").unwrap();
+        // round(√10) = 3; MATLAB's round(sqrt(N), 0) for N = 20, 50, 100: 4, 7, 10.
+        assert_eq!(s.goal.radius.to_bits(), 3.0f64.to_bits());
+        for (n, r) in [(20, 4.0), (50, 7.0), (100, 10.0), (12, 3.0), (2, 1.0)] {
+            assert_eq!(s.with_n(n).goal.radius.to_bits(), f64::to_bits(r), "{n}");
+        }
+        // The nominal start is spawn_max + offset; the real one follows the spawned flock.
+        assert_eq!(s.dog_start, Vec2::new(120.0, 120.0));
+        let sheep = [Vec2::new(61.0, 90.0), Vec2::new(85.0, 70.0)];
+        assert_eq!(s.dog_start_for(&sheep), Vec2::new(105.0, 110.0));
+        let back = Scenario::from_toml_str(&s.to_toml_string(), "r.toml").unwrap();
+        assert_eq!(back, s);
+        // A radius that disagrees with its rule (only possible from code) is rejected.
+        let mut t = s.clone();
+        t.flock.n = 50;
+        assert_eq!(t.validate().unwrap_err().field, "goal.radius");
+        // Both or neither of start / offset_from_flock: an error at the [dog] table.
+        let both = text.replace("offset_from_flock", "start = [1.0, 1.0]\noffset_from_flock");
+        assert_eq!(err(&both).field(), "dog");
+        let e = err(&GOOD.replace("radius = 15.0\ncriterion", "radius = \"huge\"\ncriterion"));
+        assert!(e.is_syntax(), "{e}");
     }
 
     #[test]
@@ -1383,11 +1612,13 @@ neighbours = "all_others"
                     goal: GoalSpec {
                         center: goal,
                         radius,
+                        radius_rule: None,
                         criterion: if gcm { SuccessCriterion::Gcm } else { SuccessCriterion::AllSheep },
                         max_steps: cap,
                     },
                     flock: FlockSpec { n, spawn_min: spawn, spawn_max: spawn + Vec2::new(size.0, size.1) },
                     dog_start: dog,
+                    dog_offset_from_flock: None,
                     obstacles: obstacles.into_iter().map(|(c, r)| Circle::new(c, r)).collect(),
                     model,
                     policy,

@@ -1,7 +1,7 @@
 //! The paper's tables: which scenarios they run, and their rendering (text in the paper's
 //! layout with the paper's values beside ours, Markdown, JSON, and every run as CSV).
 
-use crate::builtin;
+use crate::builtin::{self, PaperModel};
 use crate::paper::{self, PaperCell};
 use crate::runner::{run_all, RunError, RunSet};
 use crate::scenario::{PolicyKind, Scenario, ScenarioError};
@@ -156,6 +156,30 @@ fn criterion_text(s: &Scenario) -> String {
     }
 }
 
+fn dog_text(s: &Scenario) -> String {
+    match s.dog_offset_from_flock {
+        None => format!("dog starts at ({}, {})", s.dog_start.x, s.dog_start.y),
+        Some(o) => format!(
+            "dog starts ({}, {}) beyond the flock's largest x and y (the authors' rule)",
+            o.x, o.y
+        ),
+    }
+}
+
+fn field_text(s: &Scenario) -> &'static str {
+    match s.field.kind {
+        crate::scenario::FieldKind::Open => "open, nominal",
+        crate::scenario::FieldKind::Paddock => "bounded (a paddock)",
+    }
+}
+
+fn model_note(model: PaperModel) -> String {
+    match model {
+        PaperModel::Strombom => "Model: Strömbom's published parameters (`shepherd_flock::ModelParams::strombom()`).".into(),
+        PaperModel::Authors => "Model: the paper's authors' MATLAB model (`shepherd_flock::ModelParams::authors()`; configs/authors/).".into(),
+    }
+}
+
 fn cap_text(s: &Scenario) -> String {
     match s.goal.max_steps {
         Some(m) => format!("{m} steps"),
@@ -169,7 +193,20 @@ fn cap_text(s: &Scenario) -> String {
 /// # Errors
 /// The embedded scenario does not load.
 pub fn table1_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
-    let base = builtin::table1()?;
+    table1_plan_for(PaperModel::Strombom, runs)
+}
+
+/// Table 1 under `model` (`configs/table1.toml` or `configs/authors/table1.toml`); the ids of
+/// the authors' tables start with `authors-`.
+///
+/// # Errors
+/// The embedded scenario does not load.
+pub fn table1_plan_for(
+    model: PaperModel,
+    runs: Option<usize>,
+) -> Result<TablePlan, ExperimentError> {
+    let base = builtin::table1_for(model)?;
+    let prefix = model.id_prefix();
     let runs = runs.unwrap_or(base.runs);
     let policies = [PolicyKind::Unswdst, PolicyKind::Strombom];
     let rows = paper::TABLE1
@@ -180,7 +217,7 @@ pub fn table1_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
                 .iter()
                 .map(|&p| {
                     let mut s = base.with_n(n).with_policy(p).with_runs(runs);
-                    s.name = format!("table1-n{n}-{}", p.as_str());
+                    s.name = format!("{prefix}table1-n{n}-{}", p.as_str());
                     s
                 })
                 .collect(),
@@ -189,10 +226,12 @@ pub fn table1_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
         })
         .collect();
     let notes = vec![
+        model_note(model),
         format!("Success: {}.", criterion_text(&base)),
         format!("Step cap: {}.", cap_text(&base)),
         format!(
-            "Field: open, nominal {}×{}; goal ({}, {}); flock spawned uniformly in [{}, {}]×[{}, {}]; dog starts at ({}, {}) (configs/table1.toml says why).",
+            "Field: {} {}×{}; goal ({}, {}); flock spawned uniformly in [{}, {}]×[{}, {}]; {} (configs/{}table1.toml says why).",
+            field_text(&base),
             base.field.max.x - base.field.min.x,
             base.field.max.y - base.field.min.y,
             base.goal.center.x,
@@ -201,8 +240,8 @@ pub fn table1_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
             base.flock.spawn_max.x,
             base.flock.spawn_min.y,
             base.flock.spawn_max.y,
-            base.dog_start.x,
-            base.dog_start.y
+            dog_text(&base),
+            model.dir()
         ),
         format!(
             "{runs} runs per cell; base seed {}, run i uses SplitMix64(seed, i); best/mean/std over successful runs (std: sample, n − 1).",
@@ -211,8 +250,13 @@ pub fn table1_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
     ];
     Ok(TablePlan {
         table: ReproTable {
-            id: "table1".into(),
-            title: "Table 1: Strömbom et al. vs UNSWDST in an obstacle-free environment".into(),
+            id: format!("{prefix}table1"),
+            title: match model {
+                PaperModel::Strombom => {
+                    "Table 1: Strömbom et al. vs UNSWDST in an obstacle-free environment".into()
+                }
+                PaperModel::Authors => "Table 1 under the authors' model: Strömbom et al. vs UNSWDST in an obstacle-free environment".into(),
+            },
             label_headers: vec!["No. of sheep".into()],
             policies: policies.to_vec(),
             rows: Vec::new(),
@@ -230,7 +274,33 @@ pub fn table1_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
 /// # Errors
 /// An embedded scenario does not load.
 pub fn table2_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
-    table2_variant(runs, false)
+    table2_variant(PaperModel::Strombom, runs, false)
+}
+
+/// Table 2 under `model`, with the UNSWDST1 settings of its config files (for the authors'
+/// model: the one-sample-per-step stage-1 pace; see `configs/authors/`).
+///
+/// # Errors
+/// As [`table2_plan`].
+pub fn table2_plan_for(
+    model: PaperModel,
+    runs: Option<usize>,
+) -> Result<TablePlan, ExperimentError> {
+    table2_variant(model, runs, false)
+}
+
+/// Table 2's UNSWDST1 column under `model` again with the other stage-1 pace than its config
+/// files': for Strömbom's parameters [`table2_paced_plan`]; for the authors' model the dog
+/// walking its stage-1 path at its speed (`stage1_pace = "dog_step"`, id
+/// `authors-table2-dog-step`).
+///
+/// # Errors
+/// As [`table2_plan`].
+pub fn table2_other_pace_plan(
+    model: PaperModel,
+    runs: Option<usize>,
+) -> Result<TablePlan, ExperimentError> {
+    table2_variant(model, runs, true)
 }
 
 /// Table 2's rows with UNSWDST1 alone, its dog stepping onto one of the stage-1 path's samples
@@ -242,11 +312,18 @@ pub fn table2_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
 /// # Errors
 /// As [`table2_plan`].
 pub fn table2_paced_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
-    table2_variant(runs, true)
+    table2_variant(PaperModel::Strombom, runs, true)
 }
 
-fn table2_variant(runs: Option<usize>, paced: bool) -> Result<TablePlan, ExperimentError> {
-    let policies: &[PolicyKind] = if paced {
+/// `variant`: UNSWDST1 alone, with the stage-1 pace flipped from the config files'.
+fn table2_variant(
+    model: PaperModel,
+    runs: Option<usize>,
+    variant: bool,
+) -> Result<TablePlan, ExperimentError> {
+    let prefix = model.id_prefix();
+    let mut variant_pace = None;
+    let policies: &[PolicyKind] = if variant {
         &[PolicyKind::Unswdst1]
     } else {
         &[PolicyKind::Unswdst, PolicyKind::Unswdst1]
@@ -254,7 +331,7 @@ fn table2_variant(runs: Option<usize>, paced: bool) -> Result<TablePlan, Experim
     let mut rows = Vec::new();
     let mut first: Option<Scenario> = None;
     for &(layout, n, unswdst, unswdst1) in &paper::TABLE2 {
-        let base = builtin::table2(layout)?;
+        let base = builtin::table2_for(model, layout)?;
         let runs = runs.unwrap_or(base.runs);
         let (count, size) = layout.split_once(' ').unwrap_or((layout, ""));
         rows.push(RowPlan {
@@ -264,14 +341,19 @@ fn table2_variant(runs: Option<usize>, paced: bool) -> Result<TablePlan, Experim
                 .map(|&p| {
                     let mut s = base.with_n(n).with_policy(p).with_runs(runs);
                     s.name = format!("{}-n{n}-{}", base.name, p.as_str());
-                    if paced {
-                        s.planner.stage1_pace = Stage1Pace::OneSamplePerStep;
-                        s.name.push_str("-paced");
+                    if variant {
+                        let pace = match s.planner.stage1_pace {
+                            Stage1Pace::DogStep => Stage1Pace::OneSamplePerStep,
+                            Stage1Pace::OneSamplePerStep => Stage1Pace::DogStep,
+                        };
+                        s.planner.stage1_pace = pace;
+                        variant_pace = Some(pace);
+                        s.name.push_str(pace_suffix(pace));
                     }
                     s
                 })
                 .collect(),
-            paper: if paced {
+            paper: if variant {
                 vec![Some(unswdst1)]
             } else {
                 vec![Some(unswdst), Some(unswdst1)]
@@ -285,27 +367,38 @@ fn table2_variant(runs: Option<usize>, paced: bool) -> Result<TablePlan, Experim
     };
     let runs = runs.unwrap_or(base.runs);
     let mut notes = vec![
+        model_note(model),
         format!("Success: {}.", criterion_text(&base)),
         format!("Step cap: {}.", cap_text(&base)),
-        "Field: open, nominal 200×200 (the planner's search box); goal (0, 0); dog starts at (0, 0); flock spawned uniformly in [60, 100]²; obstacle layouts generated once and committed (configs/table2-*.toml).".into(),
+        format!("Field: {} 200×200 (the planner's search box); goal (0, 0); dog starts at (0, 0); flock spawned uniformly in [60, 100]²; obstacle layouts generated once and committed (configs/{}table2-*.toml).", field_text(&base), model.dir()),
         "The paper reports no success rate for Table 2 (–); N = 60 in the last block is as printed (the text says 80).".into(),
         format!(
             "{runs} runs per cell; run i uses SplitMix64(seed, i) with each layout file's seed; best/mean/std over successful runs (std: sample, n − 1)."
         ),
-        "UNSWDST1: shepherd-planning's Unswdst1Policy with its default settings (DE population 30, 150 generations, D = 3, P = 100; stage-1 safety radius r_s = 65).".into(),
+        match model {
+            PaperModel::Strombom => "UNSWDST1: shepherd-planning's Unswdst1Policy with its default settings (DE population 30, 150 generations, D = 3, P = 100; stage-1 safety radius r_s = 65).".into(),
+            PaperModel::Authors => "UNSWDST1: shepherd-planning's Unswdst1Policy (DE population 30, 150 generations, D = 3, P = 100; stage-1 safety radius r_s = 65, dog speed 2) with the [planner] settings of configs/authors/: stage1_pace = \"one_sample_per_step\", stage2_collect_factor = 2.".into(),
+        },
     ];
-    if paced {
-        notes.push("Variant, not the paper's table: in stage 1 the dog steps onto the next of the path's 100 samples each step (stage1_pace = \"one_sample_per_step\"), so stage 1 takes ≈ 99 steps whatever the path's length and the dog may run faster than δ_s; same runs (seeds) as Table 2.".into());
+    match variant_pace {
+        Some(Stage1Pace::OneSamplePerStep) => notes.push("Variant, not the paper's table: in stage 1 the dog steps onto the next of the path's 100 samples each step (stage1_pace = \"one_sample_per_step\"), so stage 1 takes ≈ 99 steps whatever the path's length and the dog may run faster than δ_s; same runs (seeds) as Table 2.".into()),
+        Some(Stage1Pace::DogStep) => notes.push("Variant, not the paper's table: in stage 1 the dog walks its path at its own speed (stage1_pace = \"dog_step\"); same runs (seeds) as Table 2.".into()),
+        None => {}
     }
     Ok(TablePlan {
         table: ReproTable {
-            id: if paced { "table2-paced" } else { "table2" }.into(),
-            title: if paced {
-                "Table 2, variant: UNSWDST1 with the dog stepping one path sample per step in stage 1"
-            } else {
-                "Table 2: UNSWDST vs UNSWDST1 (two-stage DE path planning) among obstacles"
-            }
-            .into(),
+            id: format!("{prefix}table2{}", variant_pace.map_or("", pace_suffix)),
+            title: {
+                let under = match model {
+                    PaperModel::Strombom => "",
+                    PaperModel::Authors => " under the authors' model",
+                };
+                match variant_pace {
+                    Some(Stage1Pace::OneSamplePerStep) => format!("Table 2{under}, variant: UNSWDST1 with the dog stepping one path sample per step in stage 1"),
+                    Some(Stage1Pace::DogStep) => format!("Table 2{under}, variant: UNSWDST1 with the dog walking its stage-1 path at its speed"),
+                    None => format!("Table 2{under}: UNSWDST vs UNSWDST1 (two-stage DE path planning) among obstacles"),
+                }
+            },
             label_headers: vec!["No. of obstacles".into(), "No. of sheep".into()],
             policies: policies.to_vec(),
             rows: Vec::new(),
@@ -314,6 +407,14 @@ fn table2_variant(runs: Option<usize>, paced: bool) -> Result<TablePlan, Experim
         },
         rows,
     })
+}
+
+/// The suffix of a pace variant's ids and scenario names.
+fn pace_suffix(pace: Stage1Pace) -> &'static str {
+    match pace {
+        Stage1Pace::OneSamplePerStep => "-paced",
+        Stage1Pace::DogStep => "-dog-step",
+    }
 }
 
 /// Runs the plans' scenarios together (one parallel batch, so the cores stay busy across
@@ -397,6 +498,14 @@ fn metric_lines(row: &TableRow) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// `text` with the ratio ours ÷ paper appended (`"331 (×0.81)"`) when both exist.
+fn with_ratio(text: String, ours: Option<f64>, paper: Option<f64>) -> String {
+    match (ours, paper) {
+        (Some(o), Some(p)) if p > 0.0 => format!("{text} (×{:.2})", o / p),
+        _ => text,
+    }
+}
+
 /// The metric lines of one cell: `(ours, paper)` per metric.
 fn metric_values(cell: &TableCell) -> [(&'static str, String, String); 4] {
     let o = &cell.ours;
@@ -414,10 +523,18 @@ fn metric_values(cell: &TableCell) -> [(&'static str, String, String); 4] {
         ),
         (
             "best",
-            o.best.map_or_else(|| "–".into(), |b| b.to_string()),
+            with_ratio(
+                o.best.map_or_else(|| "–".into(), |b| b.to_string()),
+                o.best.map(|b| b as f64),
+                p.map(|c| c.best),
+            ),
             fmt_opt(p.map(|c| c.best), 0),
         ),
-        ("mean", fmt_opt(o.mean, 2), fmt_opt(p.map(|c| c.mean), 2)),
+        (
+            "mean",
+            with_ratio(fmt_opt(o.mean, 2), o.mean, p.map(|c| c.mean)),
+            fmt_opt(p.map(|c| c.mean), 2),
+        ),
         ("std", fmt_opt(o.std, 2), fmt_opt(p.map(|c| c.std), 2)),
     ]
 }

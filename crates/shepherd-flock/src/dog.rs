@@ -19,6 +19,12 @@ pub fn herd_radius(r_a: f64, n_sheep: usize) -> f64 {
     r_a * (n_sheep as f64).powf(2.0 / 3.0)
 }
 
+/// The authors' model's herd radius `f(N) = r_a · √(2N)` (MatlabShepherding's
+/// `NeighbourhoodRange = CollisionRange * sqrt(2 * NumberOfSheep)`).
+pub fn authors_herd_radius(r_a: f64, n_sheep: usize) -> f64 {
+    r_a * (2.0 * n_sheep as f64).sqrt()
+}
+
 /// The flock's spread: the largest distance from `gcm` to a sheep (0 for an empty flock).
 pub fn flock_spread(sheep: &[Vec2], gcm: Vec2) -> f64 {
     sheep
@@ -123,6 +129,8 @@ mod tests {
         assert!(close(gcm(&s), Vec2::new(1.0, 1.0)));
         // 2 · 8^(2/3) = 2 · 4 = 8
         assert!((herd_radius(2.0, 8) - 8.0).abs() < 1e-12);
+        // 0.4 · √(2 · 50) = 0.4 · 10 = 4
+        assert!((authors_herd_radius(0.4, 50) - 4.0).abs() < 1e-12);
         assert!((flock_spread(&s, Vec2::new(1.0, 1.0)) - 2.0).abs() < 1e-12);
         assert!(close(gcm(&[]), Vec2::ZERO));
     }

@@ -34,6 +34,7 @@
 //! vector gives zero ([`unit()`]), so degenerate states never produce NaN. A seed fixes a run
 //! bit for bit; sheep noise, dog noise and the policy draw from separate ChaCha8 streams.
 
+mod authors;
 mod dog;
 mod forces;
 mod obstacles;
@@ -44,12 +45,14 @@ mod scene;
 mod simulation;
 mod vecmath;
 
+pub use authors::{soft_unit, KICK_SPEED, SOFT_UNIT_EPSILON};
 pub use dog::{
-    collecting_point, dog_must_stop, driving_point, flock_spread, furthest_sheep, gcm, herd_radius,
-    in_unswdst_band, strombom_collect_target, unswdst_collect_target,
+    authors_herd_radius, collecting_point, dog_must_stop, driving_point, flock_spread,
+    furthest_sheep, gcm, herd_radius, in_unswdst_band, strombom_collect_target,
+    unswdst_collect_target,
 };
 pub use obstacles::{obstacle_repulsion, resolve_position, MAX_RESOLVE_PASSES};
-pub use params::{ModelParams, NeighbourRule, ParamsError};
+pub use params::{ModelKind, ModelParams, NeighbourRule, ParamsError};
 pub use policy::{DogCommand, DogMode, HerdingPolicy, StrombomPolicy, UnswdstPolicy, WorldView};
 pub use rand_chacha::ChaCha8Rng;
 pub use record::{AgentRecord, Frame, NoRecorder, Recorder, Trajectory, TrajectoryFrame};

@@ -1,7 +1,40 @@
-//! Model parameters (Strömbom et al. 2014, plus the obstacle terms) and their validation.
+//! Model parameters (Strömbom et al. 2014, or the paper's authors' model, plus the obstacle
+//! terms) and their validation.
 
+use crate::vecmath::unit;
 use serde::{Deserialize, Serialize};
+use shepherd_geom::math::Vec2;
 use thiserror::Error;
+
+/// Which herding model moves the agents. Both share [`ModelParams`]; each reads the fields that
+/// [`ModelParams::keys`] lists for it and has its own published defaults
+/// ([`ModelParams::strombom`], [`ModelParams::authors`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelKind {
+    /// Strömbom et al. 2014: every force a unit vector, the sum normalised, constant step
+    /// lengths, angular noise, grazing, the dog's stop rule, an LCM of the `n` nearest sheep.
+    #[default]
+    Strombom,
+    /// The paper's authors' published MATLAB model (Abbass, *MatlabShepherding*, 2020: "the
+    /// model used for \[this\] paper without the path planning optimiser"): sheep velocities
+    /// `h·v + c·Ĉ + ρ_a·R̂ + ρ_s·(unit away from the dog)`, not normalised, capped at
+    /// `sheep_step`; `Ĉ`, `R̂` softly normalised (`x / (0.01 + |x|)`); cohesion to the sheep
+    /// within `cohesion_range`; the dog steps `min(distance, dog_step)`; no noise, grazing or
+    /// stop rule; `f(N) = r_a·√(2N)`; driving and collecting points `point_offset` farther out.
+    /// See the crate README's Decisions table.
+    Authors,
+}
+
+impl ModelKind {
+    /// The name used in files (`strombom`, `authors`).
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            ModelKind::Strombom => "strombom",
+            ModelKind::Authors => "authors",
+        }
+    }
+}
 
 /// How many nearest neighbours a sheep is attracted to (the `n` of Strömbom's local centre of
 /// mass, LCM).
@@ -41,12 +74,19 @@ impl NeighbourRule {
     }
 }
 
-/// Every parameter of the model. `Default` gives the published values (paper-notes §1, §6).
+/// Every parameter of the model. `Default` gives Strömbom's published values
+/// ([`ModelParams::strombom`]); [`ModelParams::authors`] the authors' model's.
 ///
-/// Deserialises with `deny_unknown_fields`; any field left out takes its default.
+/// `kind` picks the dynamics. A field's meaning can depend on it (e.g. `sheep_step` is the
+/// constant step of Strömbom's sheep and the speed cap of the authors' model); a field that a
+/// kind does not read ([`ModelParams::keys`]) is ignored by it.
+///
+/// Deserialises with `deny_unknown_fields`; any field left out takes its (Strömbom) default.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ModelParams {
+    /// Which model moves the agents (Strömbom's).
+    pub kind: ModelKind,
     /// `r_s`: distance below which a sheep reacts to a dog (65).
     pub sheep_dog_range: f64,
     /// `r_a`: sheep-to-sheep repulsion distance, also the unit of `f(N)`, `P_d`, `P_c` and the
@@ -64,9 +104,10 @@ pub struct ModelParams {
     pub sheep_noise_weight: f64,
     /// `e` for the dog: weight of the dog's angular noise (0.3).
     pub dog_noise_weight: f64,
-    /// `δ`: sheep step length (1).
+    /// `δ`: sheep step length (1); in the authors' model the sheep's speed cap (1.5).
     pub sheep_step: f64,
-    /// `δ_s`: dog step length (1.5).
+    /// `δ_s`: dog step length (1.5); in the authors' model its largest step (2): it steps
+    /// `min(distance to the target, δ_s)`.
     pub dog_step: f64,
     /// `p`: probability that an undisturbed sheep takes a random grazing step (0.05).
     pub graze_probability: f64,
@@ -80,11 +121,51 @@ pub struct ModelParams {
     pub obstacle_sheep_weight: f64,
     /// Weight of the obstacles' repulsion on a dog (2).
     pub obstacle_dog_weight: f64,
+    /// Authors' model only: a sheep is attracted to the mean of the other sheep closer than
+    /// this (30; the MATLAB code's `CohesionRange`).
+    pub cohesion_range: f64,
+    /// Authors' model only: the driving point is `point_offset + f(N)` behind the GCM and the
+    /// collecting point `point_offset + r_a` behind the sheep (1; the MATLAB code's
+    /// `DrivingCollectingPointsSafetyDistance`).
+    pub point_offset: f64,
+    /// Authors' model only: each component of a sheep's initial velocity is drawn uniformly
+    /// from `[lo, hi]` (`[0.5, 1]`, as the MATLAB code's `0.5 + rand/2`).
+    pub initial_velocity: [f64; 2],
 }
 
 impl Default for ModelParams {
     fn default() -> Self {
+        Self::strombom()
+    }
+}
+
+/// The fields both models read, as named in files.
+const COMMON_KEYS: [&str; 15] = [
+    "kind",
+    "sheep_dog_range",
+    "sheep_sheep_range",
+    "sheep_repulsion_weight",
+    "attraction_weight",
+    "dog_repulsion_weight",
+    "inertia_weight",
+    "sheep_noise_weight",
+    "dog_noise_weight",
+    "sheep_step",
+    "dog_step",
+    "dog_stop_factor",
+    "obstacle_range",
+    "obstacle_sheep_weight",
+    "obstacle_dog_weight",
+];
+const STROMBOM_KEYS: [&str; 2] = ["graze_probability", "neighbours"];
+const AUTHORS_KEYS: [&str; 3] = ["cohesion_range", "point_offset", "initial_velocity"];
+
+impl ModelParams {
+    /// Strömbom et al. 2014's published values (paper-notes §1), with the obstacle terms of
+    /// one public library (range 5, weights 3 and 2). The same as `Default`.
+    pub fn strombom() -> Self {
         Self {
+            kind: ModelKind::Strombom,
             sheep_dog_range: 65.0,
             sheep_sheep_range: 2.0,
             sheep_repulsion_weight: 2.0,
@@ -101,7 +182,46 @@ impl Default for ModelParams {
             obstacle_range: 5.0,
             obstacle_sheep_weight: 3.0,
             obstacle_dog_weight: 2.0,
+            cohesion_range: 30.0,
+            point_offset: 1.0,
+            initial_velocity: [0.5, 1.0],
         }
+    }
+
+    /// The paper's authors' model with the values of its `Testing.m` (MatlabShepherding,
+    /// commit 7457156): `r_s = 65`, `r_a = 0.4`, cohesion range 30, weights 2 (repulsion),
+    /// 1.05 (cohesion), 1 (dog), 0.5 (inertia), speed caps 1.5 (sheep) and 2 (dog), no noise,
+    /// no stop rule, point offset 1. The obstacle terms are Strömbom's (the MATLAB code has no
+    /// obstacles).
+    pub fn authors() -> Self {
+        Self {
+            kind: ModelKind::Authors,
+            sheep_sheep_range: 0.4,
+            sheep_noise_weight: 0.0,
+            dog_noise_weight: 0.0,
+            sheep_step: 1.5,
+            dog_step: 2.0,
+            graze_probability: 0.0,
+            dog_stop_factor: 0.0,
+            ..Self::strombom()
+        }
+    }
+
+    /// The published defaults of `kind`.
+    pub fn for_kind(kind: ModelKind) -> Self {
+        match kind {
+            ModelKind::Strombom => Self::strombom(),
+            ModelKind::Authors => Self::authors(),
+        }
+    }
+
+    /// The fields `kind` reads, as named in files (`kind` included); the others are ignored.
+    pub fn keys(kind: ModelKind) -> Vec<&'static str> {
+        let own: &[&str] = match kind {
+            ModelKind::Strombom => &STROMBOM_KEYS,
+            ModelKind::Authors => &AUTHORS_KEYS,
+        };
+        COMMON_KEYS.iter().chain(own).copied().collect()
     }
 }
 
@@ -126,6 +246,7 @@ impl ModelParams {
             ("sheep_sheep_range", self.sheep_sheep_range),
             ("sheep_step", self.sheep_step),
             ("dog_step", self.dog_step),
+            ("cohesion_range", self.cohesion_range),
         ];
         let non_negative = [
             ("sheep_repulsion_weight", self.sheep_repulsion_weight),
@@ -138,6 +259,7 @@ impl ModelParams {
             ("obstacle_range", self.obstacle_range),
             ("obstacle_sheep_weight", self.obstacle_sheep_weight),
             ("obstacle_dog_weight", self.obstacle_dog_weight),
+            ("point_offset", self.point_offset),
         ];
         for (field, value) in positive.into_iter().chain(non_negative) {
             if !value.is_finite() {
@@ -164,6 +286,23 @@ impl ModelParams {
                 });
             }
         }
+        let [lo, hi] = self.initial_velocity;
+        for value in [lo, hi] {
+            if !value.is_finite() {
+                return Err(ParamsError {
+                    field: "initial_velocity",
+                    value,
+                    reason: "must be finite",
+                });
+            }
+        }
+        if lo > hi {
+            return Err(ParamsError {
+                field: "initial_velocity",
+                value: lo,
+                reason: "the lower bound must not exceed the upper one",
+            });
+        }
         let p = self.graze_probability;
         if !(0.0..=1.0).contains(&p) {
             return Err(ParamsError {
@@ -187,9 +326,38 @@ impl ModelParams {
         }
     }
 
-    /// `f(N) = r_a · N^(2/3)`, the herd radius (see [`crate::herd_radius`]).
+    /// The herd radius `f(N)`: a flock whose sheep are all within it of the GCM is driven.
+    /// Strömbom: `r_a · N^(2/3)` ([`crate::herd_radius`]); authors' model: `r_a · √(2N)`
+    /// ([`crate::authors_herd_radius`]).
     pub fn herd_radius(&self, n_sheep: usize) -> f64 {
-        crate::dog::herd_radius(self.sheep_sheep_range, n_sheep)
+        match self.kind {
+            ModelKind::Strombom => crate::dog::herd_radius(self.sheep_sheep_range, n_sheep),
+            ModelKind::Authors => crate::dog::authors_herd_radius(self.sheep_sheep_range, n_sheep),
+        }
+    }
+
+    /// The driving point behind a flock of `n_sheep` with centre `gcm`, on the ray from
+    /// `goal` through it: Strömbom `r_a·√N` behind ([`crate::driving_point`]), the authors'
+    /// model `point_offset + f(N)` behind. `gcm` on `goal`: `gcm` itself.
+    pub fn driving_point(&self, gcm: Vec2, goal: Vec2, n_sheep: usize) -> Vec2 {
+        match self.kind {
+            ModelKind::Strombom => {
+                crate::dog::driving_point(gcm, goal, self.sheep_sheep_range, n_sheep)
+            }
+            ModelKind::Authors => {
+                gcm + unit(gcm - goal) * (self.point_offset + self.herd_radius(n_sheep))
+            }
+        }
+    }
+
+    /// The collecting point behind `sheep`, on the ray from `gcm` through it: Strömbom `r_a`
+    /// behind ([`crate::collecting_point`]), the authors' model `point_offset + r_a` behind.
+    pub fn collecting_point(&self, sheep: Vec2, gcm: Vec2) -> Vec2 {
+        let behind = match self.kind {
+            ModelKind::Strombom => self.sheep_sheep_range,
+            ModelKind::Authors => self.point_offset + self.sheep_sheep_range,
+        };
+        crate::dog::collecting_point(sheep, gcm, behind)
     }
 
     /// The distance below which the stop rule holds the dog: `dog_stop_factor · r_a`.

@@ -1,9 +1,7 @@
 //! The herding-policy trait (what the dog heads for), the read-only world view it is given, and
 //! the two reactive policies: Strömbom's and UNSWDST.
 
-use crate::dog::{
-    collecting_point, driving_point, strombom_collect_target, unswdst_collect_target,
-};
+use crate::dog::{strombom_collect_target, unswdst_collect_target};
 use crate::params::ModelParams;
 use crate::scene::{Field, Goal};
 use rand_chacha::ChaCha8Rng;
@@ -77,7 +75,8 @@ impl DogCommand {
 pub struct WorldView<'a> {
     /// Sheep positions.
     pub sheep: &'a [Vec2],
-    /// Sheep headings (unit vectors of their last step, zero if they stood still).
+    /// Sheep headings: in Strömbom's model the unit vector of each sheep's last step (zero if
+    /// it stood still); in the authors' model its velocity.
     pub sheep_headings: &'a [Vec2],
     /// Dog positions.
     pub dogs: &'a [Vec2],
@@ -96,24 +95,21 @@ pub struct WorldView<'a> {
 }
 
 impl WorldView<'_> {
-    /// `f(N) = r_a·N^(2/3)` for this flock.
+    /// The herd radius `f(N)` for this flock ([`ModelParams::herd_radius`]: `r_a·N^(2/3)` in
+    /// Strömbom's model, `r_a·√(2N)` in the authors').
     pub fn herd_radius(&self) -> f64 {
         self.params.herd_radius(self.sheep.len())
     }
 
-    /// The driving point `P_d` for this flock and goal.
+    /// The driving point `P_d` for this flock and goal ([`ModelParams::driving_point`]).
     pub fn driving_point(&self) -> Vec2 {
-        driving_point(
-            self.gcm,
-            self.goal.region.center,
-            self.params.sheep_sheep_range,
-            self.sheep.len(),
-        )
+        self.params
+            .driving_point(self.gcm, self.goal.region.center, self.sheep.len())
     }
 
-    /// The collecting point `P_c` behind sheep `i`.
+    /// The collecting point `P_c` behind sheep `i` ([`ModelParams::collecting_point`]).
     pub fn collecting_point(&self, i: usize) -> Vec2 {
-        collecting_point(self.sheep[i], self.gcm, self.params.sheep_sheep_range)
+        self.params.collecting_point(self.sheep[i], self.gcm)
     }
 
     /// The sheep UNSWDST would collect, or `None` (drive).

@@ -1,9 +1,10 @@
 //! The [`Simulation`]: state, one step, a whole run and its outcome.
 
+use crate::authors::{authors_velocities, fix_boundary, initial_velocities};
 use crate::dog::{dog_must_stop, flock_spread, gcm};
 use crate::forces::{sheep_headings, SheepScratch};
 use crate::obstacles::{obstacle_repulsion, resolve_position};
-use crate::params::ModelParams;
+use crate::params::{ModelKind, ModelParams};
 use crate::policy::{DogMode, HerdingPolicy, WorldView};
 use crate::record::{Frame, Recorder};
 use crate::scene::{Field, Goal, Setup, SetupError};
@@ -20,6 +21,9 @@ const STREAM_SHEEP: u64 = 0;
 const STREAM_DOGS: u64 = 1;
 /// RNG stream given to the policy.
 const STREAM_POLICY: u64 = 2;
+/// RNG stream of the authors' model's initial sheep velocities (stream 3 is left to callers:
+/// `shepherd-experiments` spawns the flock from it).
+const STREAM_INIT: u64 = 4;
 
 /// How many dog-steps were spent in each mode during a run (summed over dogs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -116,9 +120,13 @@ impl Simulation {
         };
         let n = sheep.len();
         let m = dogs.len();
+        let headings = match params.kind {
+            ModelKind::Strombom => vec![Vec2::ZERO; n],
+            ModelKind::Authors => initial_velocities(&params, n, &mut stream(STREAM_INIT)),
+        };
         Ok(Self {
             params,
-            headings: vec![Vec2::ZERO; n],
+            headings,
             next_headings: vec![Vec2::ZERO; n],
             dog_next: vec![Vec2::ZERO; m],
             scratch: SheepScratch::with_capacity(n),
@@ -140,7 +148,8 @@ impl Simulation {
     pub fn sheep(&self) -> &[Vec2] {
         &self.sheep
     }
-    /// Sheep headings (unit vector of the last step, zero if the sheep stood still).
+    /// Sheep headings: Strömbom's model, the unit vector of the last step (zero if the sheep
+    /// stood still); the authors' model, the velocity.
     pub fn sheep_headings(&self) -> &[Vec2] {
         &self.headings
     }
@@ -234,6 +243,7 @@ impl Simulation {
             gcm: gcm(&self.sheep),
         };
         let stop_distance = p.stop_distance();
+        let authors = p.kind == ModelKind::Authors;
 
         // Dogs' targets (from the start-of-step state), then their new positions, kept aside
         // in `dog_next` until the sheep have used the old ones.
@@ -255,29 +265,50 @@ impl Simulation {
                             + p.dog_noise_weight * noise
                             + p.obstacle_dog_weight * obst,
                     );
-                    let len = cmd
+                    let mut len = cmd
                         .step
                         .filter(|l| l.is_finite() && *l >= 0.0)
                         .unwrap_or(p.dog_step);
+                    if authors {
+                        // `StrombomTracking.m`: min(distance, speed limit), no overshoot.
+                        len = len.min(target.distance(pos));
+                    }
                     resolve_position(pos, pos + len * dir, &self.obstacles, &self.field)
                 }
                 _ => pos,
             };
         }
 
-        sheep_headings(
-            p,
-            &self.sheep,
-            &self.headings,
-            &self.dogs,
-            &self.obstacles,
-            &mut self.rng_sheep,
-            &mut self.scratch,
-            &mut self.next_headings,
-        );
-        for (s, &h) in self.sheep.iter_mut().zip(&self.next_headings) {
-            if h != Vec2::ZERO {
-                *s = resolve_position(*s, *s + p.sheep_step * h, &self.obstacles, &self.field);
+        if authors {
+            authors_velocities(
+                p,
+                &self.sheep,
+                &self.headings,
+                &self.dogs,
+                &self.obstacles,
+                &self.field,
+                &mut self.rng_sheep,
+                &mut self.next_headings,
+            );
+            for (s, &v) in self.sheep.iter_mut().zip(&self.next_headings) {
+                let to = fix_boundary(*s + v, &self.field);
+                *s = resolve_position(*s, to, &self.obstacles, &self.field);
+            }
+        } else {
+            sheep_headings(
+                p,
+                &self.sheep,
+                &self.headings,
+                &self.dogs,
+                &self.obstacles,
+                &mut self.rng_sheep,
+                &mut self.scratch,
+                &mut self.next_headings,
+            );
+            for (s, &h) in self.sheep.iter_mut().zip(&self.next_headings) {
+                if h != Vec2::ZERO {
+                    *s = resolve_position(*s, *s + p.sheep_step * h, &self.obstacles, &self.field);
+                }
             }
         }
         std::mem::swap(&mut self.headings, &mut self.next_headings);

@@ -147,6 +147,12 @@ pub struct Unswdst1Config {
     /// this fraction of the radius the path was planned with (0.75): a flock that drew together
     /// while driven may fit through gaps its first plan went round. `0` = never.
     pub stage2_shrink_replan: f64,
+    /// Stage 2: a sheep is collected only when it is farther than this many `f(N)` from the
+    /// GCM (1: UNSWDST's own rule). The paper's framework drives along the sub-goals ("drive
+    /// the flock to p_i with fixed speed"); a larger factor keeps the dog driving while a
+    /// cohesive flock breathes around `f(N)` (measured on the authors' model, whose `f(N)` is
+    /// about the flock's own size; see the README, "Stage-2 collecting").
+    pub stage2_collect_factor: f64,
 }
 
 impl Default for Unswdst1Config {
@@ -179,6 +185,7 @@ impl Default for Unswdst1Config {
             stage2_replan_interval: 20,
             stage2_go_around: true,
             stage2_shrink_replan: 0.75,
+            stage2_collect_factor: 1.0,
         }
     }
 }
@@ -305,6 +312,12 @@ impl Unswdst1Config {
         }
         if !(0.0..1.0).contains(&self.stage2_shrink_replan) {
             return Err(invalid("stage2_shrink_replan", "must be in [0, 1)"));
+        }
+        if !(self.stage2_collect_factor.is_finite() && self.stage2_collect_factor >= 1.0) {
+            return Err(invalid(
+                "stage2_collect_factor",
+                "must be finite and at least 1",
+            ));
         }
         if self.stage2_replan_interval == 0 {
             return Err(invalid("stage2_replan_interval", "must be at least 1"));

@@ -13,8 +13,8 @@ use crate::planner::{plan_stage1, plan_stage2, PlanReport, PlannerConfig};
 use rand::Rng;
 use shepherd_de::{feasibility_cmp, Evaluation};
 use shepherd_flock::{
-    driving_point, flock_spread, unswdst_collect_target, ChaCha8Rng, DogCommand, DogMode, Field,
-    HerdingPolicy, WorldView,
+    flock_spread, unswdst_collect_target, ChaCha8Rng, DogCommand, DogMode, Field, HerdingPolicy,
+    WorldView,
 };
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
@@ -654,10 +654,14 @@ impl Unswdst1Policy {
             goal
         });
         self.stage2_path = Some(p);
-        let (target, mode) = match unswdst_collect_target(w.sheep, w.gcm, sub_goal, w.herd_radius())
+        let collect_radius = self.config.stage2_collect_factor * w.herd_radius();
+        let (target, mode) = match unswdst_collect_target(w.sheep, w.gcm, sub_goal, collect_radius)
         {
             Some(k) => (w.collecting_point(k), DogMode::Collecting),
-            None => (driving_point(w.gcm, sub_goal, r_a, n), DogMode::DrivingPath),
+            None => (
+                w.params.driving_point(w.gcm, sub_goal, n),
+                DogMode::DrivingPath,
+            ),
         };
         if !self.config.stage2_go_around {
             return DogCommand::go(target, mode);
