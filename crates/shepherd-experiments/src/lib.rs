@@ -23,6 +23,7 @@ mod runner;
 mod scenario;
 pub mod stats;
 mod tables;
+pub mod which_model;
 
 pub use figures::{scenario_svg, trajectory_csv, trajectory_svg, view_box};
 pub use output::{prepare_output_dir, write_atomic, OutputError};

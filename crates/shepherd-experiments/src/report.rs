@@ -313,8 +313,9 @@ pub fn report_markdown(
             let _ = writeln!(s, "- {}: {n}", t.id);
         }
     }
-    let _ = writeln!(s, "- **Model**: `shepherd_flock::ModelParams::default()` (Strömbom's published values; LCM of ⌈0.6 N⌉ neighbours; obstacles repel within 5 with weights 3 (sheep) / 2 (dog)).");
+    let _ = writeln!(s, "- **Models**: the tables without a prefix run `shepherd_flock::ModelParams::strombom()` (Strömbom's published values; LCM of ⌈0.6 N⌉ neighbours); the `authors-` tables run `ModelParams::authors()` (the paper's authors' MATLAB model). Both: obstacles repel within 5 with weights 3 (sheep) / 2 (dog).");
     let _ = writeln!(s, "- **Seeds**: run i of a scenario uses SplitMix64(base seed, i); results are identical whatever the number of threads.\n");
+    which_model_section(&mut s, tables);
     let _ = writeln!(s, "## Results\n");
     for t in tables {
         s.push_str(&t.to_markdown());
@@ -358,4 +359,63 @@ pub fn report_markdown(
         let _ = writeln!(s, "![{}]({})\n", f.caption, f.file);
     }
     s
+}
+
+/// "Which model the paper ran": the driving speed of each model, the lower bound on
+/// UNSWDST1's steps from Table 2's start, and the means within tolerance of the paper's.
+fn which_model_section(s: &mut String, tables: &[ReproTable]) {
+    use crate::which_model::{driving_speed, means_within, unswdst1_lower_bound};
+    use shepherd_flock::ModelParams;
+    let _ = writeln!(s, "## Which model the paper ran\n");
+    let _ = writeln!(s, "The paper gives no model parameters. Its authors published their MATLAB model (MatlabShepherding, \"the model used for [this] paper without the path planning optimiser\"); it is not Strömbom's parameter set (crate shepherd-flock's README lists the differences). Measured here:\n");
+    let _ = writeln!(s, "| | Strömbom's parameters | the authors' model |");
+    let _ = writeln!(s, "|---|---|---|");
+    let models = [ModelParams::strombom(), ModelParams::authors()];
+    let speeds = models.clone().map(|m| driving_speed(&m));
+    let _ = writeln!(
+        s,
+        "| GCM speed of a driven flock of 20 (units/step, steps 50–150) | {:.2} | {:.2} |",
+        speeds[0], speeds[1]
+    );
+    let bounds: Vec<(f64, f64)> = models
+        .iter()
+        .zip(speeds)
+        .zip([15.0, 4.0])
+        .map(|((m, v), r)| unswdst1_lower_bound(m, v, r))
+        .collect();
+    let _ = writeln!(
+        s,
+        "| UNSWDST1 from Table 2's start, lower bound: dog round the r_s = 65 circle at δ_s + drive at that speed | {:.0} + {:.0} = {:.0} | {:.0} + {:.0} = {:.0} |",
+        bounds[0].0, bounds[0].1, bounds[0].0 + bounds[0].1, bounds[1].0, bounds[1].1, bounds[1].0 + bounds[1].1
+    );
+    for (id, tol) in [("table1", 0.15), ("table2", 0.25)] {
+        let cells: Vec<String> = ["", "authors-"]
+            .iter()
+            .map(|prefix| {
+                tables
+                    .iter()
+                    .find(|t| t.id == format!("{prefix}{id}"))
+                    .map_or_else(
+                        || "not run".into(),
+                        |t| {
+                            let (hit, all, misses) = means_within(t, tol);
+                            if misses.is_empty() {
+                                format!("{hit} of {all}")
+                            } else {
+                                format!("{hit} of {all} (misses: {})", misses.join("; "))
+                            }
+                        },
+                    )
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "| {} means within ±{:.0} % of the paper's | {} | {} |",
+            if id == "table1" { "Table 1" } else { "Table 2" },
+            100.0 * tol,
+            cells[0],
+            cells[1]
+        );
+    }
+    let _ = writeln!(s, "\nThe paper's best UNSWDST1 runs take 185–200 steps: below the lower bound with Strömbom's parameters, and within reach of the authors' model only when the stage-1 walk is shorter than the dog's speed allows, which is why the authors' Table 2 steps the dog one path sample per step in stage 1 (`authors-table2-dog-step` shows the other pace). Both blocks are reported below; the README explains which one the main tables use.\n");
 }
