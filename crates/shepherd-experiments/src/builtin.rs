@@ -64,11 +64,11 @@ impl PaperModel {
         }
     }
 
-    /// A name for titles.
-    pub fn title(&self) -> &'static str {
+    /// What its tables' titles add after "Table k" (`""` or `" under the authors' model"`).
+    pub fn title_suffix(&self) -> &'static str {
         match self {
-            PaperModel::Strombom => "Strömbom's parameters",
-            PaperModel::Authors => "the authors' model",
+            PaperModel::Strombom => "",
+            PaperModel::Authors => " under the authors' model",
         }
     }
 }

@@ -251,12 +251,10 @@ pub fn table1_plan_for(
     Ok(TablePlan {
         table: ReproTable {
             id: format!("{prefix}table1"),
-            title: match model {
-                PaperModel::Strombom => {
-                    "Table 1: Strömbom et al. vs UNSWDST in an obstacle-free environment".into()
-                }
-                PaperModel::Authors => "Table 1 under the authors' model: Strömbom et al. vs UNSWDST in an obstacle-free environment".into(),
-            },
+            title: format!(
+                "Table 1{}: Strömbom et al. vs UNSWDST in an obstacle-free environment",
+                model.title_suffix()
+            ),
             label_headers: vec!["No. of sheep".into()],
             policies: policies.to_vec(),
             rows: Vec::new(),
@@ -375,10 +373,7 @@ fn table2_variant(
         format!(
             "{runs} runs per cell; run i uses SplitMix64(seed, i) with each layout file's seed; best/mean/std over successful runs (std: sample, n − 1)."
         ),
-        match model {
-            PaperModel::Strombom => "UNSWDST1: shepherd-planning's Unswdst1Policy with its default settings (DE population 30, 150 generations, D = 3, P = 100; stage-1 safety radius r_s = 65).".into(),
-            PaperModel::Authors => "UNSWDST1: shepherd-planning's Unswdst1Policy (DE population 30, 150 generations, D = 3, P = 100; stage-1 safety radius r_s = 65, dog speed 2) with the [planner] settings of configs/authors/: stage1_pace = \"one_sample_per_step\", stage2_collect_factor = 2.".into(),
-        },
+        unswdst1_note(&base, model),
     ];
     match variant_pace {
         Some(Stage1Pace::OneSamplePerStep) => notes.push("Variant, not the paper's table: in stage 1 the dog steps onto the next of the path's 100 samples each step (stage1_pace = \"one_sample_per_step\"), so stage 1 takes ≈ 99 steps whatever the path's length and the dog may run faster than δ_s; same runs (seeds) as Table 2.".into()),
@@ -389,10 +384,7 @@ fn table2_variant(
         table: ReproTable {
             id: format!("{prefix}table2{}", variant_pace.map_or("", pace_suffix)),
             title: {
-                let under = match model {
-                    PaperModel::Strombom => "",
-                    PaperModel::Authors => " under the authors' model",
-                };
+                let under = model.title_suffix();
                 match variant_pace {
                     Some(Stage1Pace::OneSamplePerStep) => format!("Table 2{under}, variant: UNSWDST1 with the dog stepping one path sample per step in stage 1"),
                     Some(Stage1Pace::DogStep) => format!("Table 2{under}, variant: UNSWDST1 with the dog walking its stage-1 path at its speed"),
@@ -407,6 +399,27 @@ fn table2_variant(
         },
         rows,
     })
+}
+
+/// The UNSWDST1 settings a Table 2 file runs with (its `[planner]` section resolved against its
+/// model), so the note says what ran.
+fn unswdst1_note(s: &Scenario, model: PaperModel) -> String {
+    let p = &s.planner;
+    let pace = match p.stage1_pace {
+        Stage1Pace::DogStep => "dog_step",
+        Stage1Pace::OneSamplePerStep => "one_sample_per_step",
+    };
+    format!(
+        "UNSWDST1: shepherd-planning's Unswdst1Policy (DE population {}, {} generations, D = {}, P = {}; stage-1 safety radius {}, dog speed {}; stage1_pace = \"{pace}\", stage2_collect_factor = {}; configs/{}table2-*.toml).",
+        p.population,
+        p.generations,
+        p.waypoints,
+        p.samples,
+        p.resolved(&s.model).safety_radius,
+        s.model.dog_step,
+        p.stage2_collect_factor,
+        model.dir(),
+    )
 }
 
 /// The suffix of a pace variant's ids and scenario names.

@@ -102,10 +102,11 @@ pub(crate) fn authors_velocities(
             u += params.obstacle_sheep_weight
                 * obstacle_repulsion(si, obstacles, params.obstacle_range);
         }
-        let speed = u.length();
+        let mut speed = u.length();
         if speed < KICK_SPEED || !speed.is_finite() {
             // Also a non-finite sum (only possible with absurd parameters): a kick, not a NaN.
             u = kick;
+            speed = kick.length();
         }
         if let Field::Paddock { min, max } = *field {
             let to = si + u;
@@ -116,7 +117,7 @@ pub(crate) fn authors_velocities(
                 u.y = -u.y;
             }
         }
-        let speed = u.length();
+        // Reversing components keeps |u|, so `speed` is still its length.
         *next = if speed > params.sheep_step {
             u * (params.sheep_step / speed)
         } else {

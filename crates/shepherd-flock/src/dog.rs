@@ -34,16 +34,22 @@ pub fn flock_spread(sheep: &[Vec2], gcm: Vec2) -> f64 {
         .sqrt()
 }
 
+/// The point `distance` beyond `p` on the ray from `from` through `p`; `p` itself when `p` is
+/// on `from` (the direction is undefined). Both models' driving and collecting points.
+pub(crate) fn point_behind(p: Vec2, from: Vec2, distance: f64) -> Vec2 {
+    p + unit(p - from) * distance
+}
+
 /// The driving point `P_d`: `r_a·√N` behind the GCM on the ray from the goal through the GCM.
 /// When the GCM is on the goal the direction is undefined and `P_d` is the GCM itself.
 pub fn driving_point(gcm: Vec2, goal: Vec2, r_a: f64, n_sheep: usize) -> Vec2 {
-    gcm + unit(gcm - goal) * (r_a * (n_sheep as f64).sqrt())
+    point_behind(gcm, goal, r_a * (n_sheep as f64).sqrt())
 }
 
 /// The collecting point `P_c`: `r_a` behind `sheep` on the ray from the GCM through it. For a
 /// sheep exactly on the GCM the direction is undefined and `P_c` is the sheep itself.
 pub fn collecting_point(sheep: Vec2, gcm: Vec2, r_a: f64) -> Vec2 {
-    sheep + unit(sheep - gcm) * r_a
+    point_behind(sheep, gcm, r_a)
 }
 
 /// The sheep furthest from `gcm` and its distance (ties: the lowest index); `None` if empty.

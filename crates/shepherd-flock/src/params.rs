@@ -1,7 +1,7 @@
 //! Model parameters (Strömbom et al. 2014, or the paper's authors' model, plus the obstacle
 //! terms) and their validation.
 
-use crate::vecmath::unit;
+use crate::dog::point_behind;
 use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
 use thiserror::Error;
@@ -340,14 +340,11 @@ impl ModelParams {
     /// `goal` through it: Strömbom `r_a·√N` behind ([`crate::driving_point`]), the authors'
     /// model `point_offset + f(N)` behind. `gcm` on `goal`: `gcm` itself.
     pub fn driving_point(&self, gcm: Vec2, goal: Vec2, n_sheep: usize) -> Vec2 {
-        match self.kind {
-            ModelKind::Strombom => {
-                crate::dog::driving_point(gcm, goal, self.sheep_sheep_range, n_sheep)
-            }
-            ModelKind::Authors => {
-                gcm + unit(gcm - goal) * (self.point_offset + self.herd_radius(n_sheep))
-            }
-        }
+        let behind = match self.kind {
+            ModelKind::Strombom => self.sheep_sheep_range * (n_sheep as f64).sqrt(),
+            ModelKind::Authors => self.point_offset + self.herd_radius(n_sheep),
+        };
+        point_behind(gcm, goal, behind)
     }
 
     /// The collecting point behind `sheep`, on the ray from `gcm` through it: Strömbom `r_a`
@@ -357,7 +354,7 @@ impl ModelParams {
             ModelKind::Strombom => self.sheep_sheep_range,
             ModelKind::Authors => self.point_offset + self.sheep_sheep_range,
         };
-        crate::dog::collecting_point(sheep, gcm, behind)
+        point_behind(sheep, gcm, behind)
     }
 
     /// The distance below which the stop rule holds the dog: `dog_stop_factor · r_a`.
