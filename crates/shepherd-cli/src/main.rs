@@ -73,6 +73,10 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// Also run Table 2's UNSWDST1 column with the other stage-1 pace of each model
+        /// (`table2-paced`, `authors-table2-dog-step`; with no table named).
+        #[arg(long)]
+        variants: bool,
     },
 }
 
@@ -114,7 +118,12 @@ fn dispatch(cli: Cli) -> Result<()> {
             seed,
             out,
         } => cmd_plan(&config, stage, seed, &out),
-        Command::Reproduce { table, runs, out } => cmd_reproduce(table, runs, &out),
+        Command::Reproduce {
+            table,
+            runs,
+            out,
+            variants,
+        } => cmd_reproduce(table, runs, variants, &out),
     }
 }
 
@@ -280,7 +289,12 @@ fn progress_bar(total: usize) -> ProgressBar {
 /// Seeds per layout of the planner-quality tables (both stages).
 const QUALITY_SEEDS: usize = 20;
 
-fn cmd_reproduce(table: Option<TableArg>, runs: Option<usize>, out: &Path) -> Result<()> {
+fn cmd_reproduce(
+    table: Option<TableArg>,
+    runs: Option<usize>,
+    variants: bool,
+    out: &Path,
+) -> Result<()> {
     if runs == Some(0) {
         bail!("--runs must be at least 1");
     }
@@ -294,14 +308,19 @@ fn cmd_reproduce(table: Option<TableArg>, runs: Option<usize>, out: &Path) -> Re
             table2_plan(runs)?,
             table2_plan_for(PaperModel::Authors, runs)?,
         ],
-        None => vec![
-            table1_plan(runs)?,
-            table2_plan(runs)?,
-            table2_paced_plan(runs)?,
-            table1_plan_for(PaperModel::Authors, runs)?,
-            table2_plan_for(PaperModel::Authors, runs)?,
-            table2_other_pace_plan(PaperModel::Authors, runs)?,
-        ],
+        None => {
+            let mut plans = vec![
+                table1_plan_for(PaperModel::Authors, runs)?,
+                table2_plan_for(PaperModel::Authors, runs)?,
+                table1_plan(runs)?,
+                table2_plan(runs)?,
+            ];
+            if variants {
+                plans.push(table2_other_pace_plan(PaperModel::Authors, runs)?);
+                plans.push(table2_paced_plan(runs)?);
+            }
+            plans
+        }
     };
     let total: usize = plans.iter().map(TablePlan::total_runs).sum();
     let bar = progress_bar(total);

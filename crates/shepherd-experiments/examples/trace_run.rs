@@ -64,5 +64,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
         }
     }
+    println!("{:?}", policy.stats());
     Ok(())
 }

@@ -417,5 +417,5 @@ fn which_model_section(s: &mut String, tables: &[ReproTable]) {
             cells[1]
         );
     }
-    let _ = writeln!(s, "\nThe paper's best UNSWDST1 runs take 185–200 steps: below the lower bound with Strömbom's parameters, and within reach of the authors' model only when the stage-1 walk is shorter than the dog's speed allows, which is why the authors' Table 2 steps the dog one path sample per step in stage 1 (`authors-table2-dog-step` shows the other pace). Both blocks are reported below; the README explains which one the main tables use.\n");
+    let _ = writeln!(s, "\nThe paper's best UNSWDST1 runs take 185–200 steps: below the lower bound with Strömbom's parameters, and within reach of the authors' model only when the stage-1 walk is shorter than the dog's speed allows, which is why the authors' Table 2 steps the dog one path sample per step in stage 1 (`shepherd reproduce --variants` writes the other pace, `authors-table2-dog-step`). Both blocks are reported below; the README explains which one the main tables use.\n");
 }

@@ -1,15 +1,16 @@
 //! Instruction-count benchmarks (see docs/CONTRIBUTING.md): `icount --list`, `icount NAME ITERS`.
 
-use shepherd_flock::UnswdstPolicy;
+use shepherd_flock::{ModelParams, UnswdstPolicy};
 
 mod common;
-use common::simulation;
+use common::simulation_with;
 use std::hint::black_box;
 
 const BENCHES: &[&str] = &[
     "flock/step_n100",
     "flock/step_n1000",
     "flock/step_n100_all_react",
+    "flock/authors_step_n100",
 ];
 
 fn main() {
@@ -18,13 +19,15 @@ fn main() {
         [flag] if flag == "--list" => BENCHES.iter().for_each(|b| println!("{b}")),
         [name, iters] => {
             let iters: u64 = iters.parse().expect("ITERS must be an integer");
-            let (n, outside) = match name.as_str() {
-                "flock/step_n100" => (100, true),
-                "flock/step_n1000" => (1000, true),
-                "flock/step_n100_all_react" => (100, false),
+            let strombom = ModelParams::strombom;
+            let (params, n, outside) = match name.as_str() {
+                "flock/step_n100" => (strombom(), 100, true),
+                "flock/step_n1000" => (strombom(), 1000, true),
+                "flock/step_n100_all_react" => (strombom(), 100, false),
+                "flock/authors_step_n100" => (ModelParams::authors(), 100, true),
                 other => panic!("unknown benchmark {other}"),
             };
-            let mut sim = simulation(n, outside);
+            let mut sim = simulation_with(params, n, outside);
             let mut policy = UnswdstPolicy;
             for _ in 0..iters {
                 sim.step(black_box(&mut policy));

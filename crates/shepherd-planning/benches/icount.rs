@@ -1,6 +1,7 @@
 //! Instruction-count benchmarks (see docs/CONTRIBUTING.md): `icount --list` prints the names,
 //! `icount NAME ITERS` sets NAME up once and runs its body ITERS times. A body is one plan at
-//! the paper's budget with a fixed seed.
+//! the paper's budget with a fixed seed, or (`*_problem_*`) the construction of the problem,
+//! whose violation grid is built once per plan.
 
 use shepherd_planning::{plan, PathProblem, PlannerConfig};
 use std::hint::black_box;
@@ -8,9 +9,19 @@ use std::hint::black_box;
 #[path = "common/scenes.rs"]
 mod scenes;
 
-const NAMES: &[&str] = &["planning/stage2_13obs", "planning/stage1_80sheep_13obs"];
+const NAMES: &[&str] = &[
+    "planning/stage2_13obs",
+    "planning/stage1_80sheep_13obs",
+    "planning/stage1_problem_80sheep_13obs",
+];
 
 fn run(name: &str, iters: u64) -> Result<(), String> {
+    if name == "planning/stage1_problem_80sheep_13obs" {
+        for _ in 0..iters {
+            black_box(scenes::stage1_80sheep_13obs());
+        }
+        return Ok(());
+    }
     let problem: PathProblem = match name {
         "planning/stage2_13obs" => scenes::stage2_13obs(),
         "planning/stage1_80sheep_13obs" => scenes::stage1_80sheep_13obs(),

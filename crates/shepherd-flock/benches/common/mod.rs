@@ -13,6 +13,11 @@ use shepherd_flock::{
 /// part of it reacts), otherwise at the centre so that every sheep reacts and computes its LCM
 /// (the worst case; the stop rule then holds the dog).
 pub(crate) fn simulation(n: usize, outside: bool) -> Simulation {
+    simulation_with(ModelParams::default(), n, outside)
+}
+
+/// [`simulation`] with other model parameters (e.g. `ModelParams::authors()`).
+pub(crate) fn simulation_with(params: ModelParams, n: usize, outside: bool) -> Simulation {
     let side = 2.0 * (n as f64).sqrt();
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let obstacles = vec![
@@ -27,7 +32,7 @@ pub(crate) fn simulation(n: usize, outside: bool) -> Simulation {
         Vec2::new(0.01, 0.0)
     };
     let setup = Setup {
-        params: ModelParams::default(),
+        params,
         sheep,
         dogs: vec![dog],
         obstacles,
