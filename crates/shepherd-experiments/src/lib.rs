@@ -37,8 +37,9 @@ pub use runner::{
     run_with_seed, BoxedPolicy, RunError, RunResult, RunSet,
 };
 pub use scenario::{
-    FieldKind, FieldSpec, FlockSpec, GoalSpec, Issue, PolicyKind, Scenario, ScenarioError,
-    MAX_SEED, MAX_SHEEP,
+    FieldKind, FieldSpec, FlockSpec, GoalRadiusRule, GoalSpec, Issue, PolicyKind, Scenario,
+    ScenarioError, MAX_COORD, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_RUNS, MAX_SEED, MAX_SHEEP,
+    MAX_STEPS,
 };
 pub use stats::StepStats;
 pub use tables::{

@@ -128,6 +128,110 @@ impl std::error::Error for ScenarioError {}
 /// memory rather than fail clearly.
 pub const MAX_SHEEP: usize = 10_000;
 
+/// The most runs a scenario may ask for.
+pub const MAX_RUNS: usize = 100_000;
+
+/// The most obstacles a scenario may have (every step tests each agent against each obstacle).
+pub const MAX_OBSTACLES: usize = 1_000;
+
+/// The largest coordinate or radius (in absolute value) a scenario may use: the model's lengths
+/// stay below `shepherd_flock::MAX_LENGTH`, so positions stay far from overflow.
+pub const MAX_COORD: f64 = 1e6;
+
+/// The largest step cap a scenario may set.
+pub const MAX_STEPS: u64 = 10_000_000;
+
+/// The largest scenario file [`Scenario::load`] reads (1 MiB): the paper's files are a few KB,
+/// and a larger one is almost certainly the wrong file.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// At most this many characters of a value are echoed back in an error message.
+const ECHO_CHARS: usize = 80;
+
+/// Reads a scenario file: a regular file of at most [`MAX_FILE_BYTES`], valid UTF-8 (an error
+/// names the line and byte of the first invalid byte), checked before it is read.
+fn read_config(path: &Path, origin: &str) -> Result<String, ScenarioError> {
+    let io = |message: String, hint: &str| ScenarioError {
+        origin: origin.into(),
+        line: None,
+        field: String::new(),
+        message,
+        hint: hint.into(),
+        kind: ErrorKind::Io,
+    };
+    let meta = std::fs::metadata(path)
+        .map_err(|e| io(format!("cannot read the file: {e}"), "check the path"))?;
+    if !meta.is_file() {
+        return Err(io(
+            "is not a regular file".into(),
+            "give the path of a .toml scenario file",
+        ));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(io(
+            format!(
+                "is {} bytes, more than the {MAX_FILE_BYTES} a scenario may have",
+                meta.len()
+            ),
+            "give the path of a .toml scenario file",
+        ));
+    }
+    use std::io::Read as _;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| io(format!("cannot read the file: {e}"), "check the path"))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(io(
+            format!("is more than the {MAX_FILE_BYTES} bytes a scenario may have"),
+            "give the path of a .toml scenario file",
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let bytes = e.as_bytes();
+        let line = 1 + bytes[..at].iter().filter(|&&b| b == b'\n').count();
+        ScenarioError {
+            origin: origin.into(),
+            line: Some(line),
+            field: String::new(),
+            message: format!("invalid UTF-8 at byte {at} (0x{:02x})", bytes[at]),
+            hint: "save the file as UTF-8 text".into(),
+            kind: ErrorKind::Syntax,
+        }
+    })
+}
+
+/// `msg` with every run of more than [`ECHO_CHARS`] characters between quotes (an echoed
+/// value) cut to that many, and the whole cut to a few lines' worth.
+fn clip(msg: &str) -> String {
+    let mut out = String::new();
+    let mut in_quote = false;
+    let mut run = 0;
+    for c in msg.chars() {
+        if c == '"' || c == '`' {
+            in_quote = !in_quote;
+            run = 0;
+            out.push(c);
+            continue;
+        }
+        if in_quote {
+            run += 1;
+            if run == ECHO_CHARS + 1 {
+                out.push('…');
+            }
+            if run > ECHO_CHARS {
+                continue;
+            }
+        }
+        out.push(c);
+    }
+    if out.chars().count() > 4 * ECHO_CHARS {
+        out = out.chars().take(4 * ECHO_CHARS).collect::<String>() + "…";
+    }
+    out
+}
+
 /// A problem found by [`Scenario::validate`]: the dotted field path, the message and the fix.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Issue {
@@ -389,14 +493,7 @@ impl Scenario {
     /// The file cannot be read, or [`Scenario::from_toml_str`] rejects it.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError {
-            origin: origin.clone(),
-            line: None,
-            field: String::new(),
-            message: format!("cannot read the file: {e}"),
-            hint: "check the path".into(),
-            kind: ErrorKind::Io,
-        })?;
+        let text = read_config(path, &origin)?;
         Self::from_toml_str(&text, &origin)
     }
 
@@ -406,6 +503,15 @@ impl Scenario {
     /// Invalid TOML, an unknown key, a wrong type, a missing key, or a value that fails
     /// [`Scenario::validate`]; the error names `origin`, the line and the field.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, ScenarioError> {
+        Self::parse(text, origin).map_err(|e| ScenarioError {
+            message: clip(&e.message),
+            hint: clip(&e.hint),
+            field: clip(&e.field),
+            ..e
+        })
+    }
+
+    fn parse(text: &str, origin: &str) -> Result<Self, ScenarioError> {
         let file: FileScenario =
             toml::from_str(text).map_err(|e| syntax_error(text, origin, &e))?;
         let (scenario, spans) = file.into_scenario(text, origin)?;
@@ -434,6 +540,72 @@ impl Scenario {
                 "must be at least 1",
                 "set runs = 1 or more",
             ));
+        }
+        if self.runs > MAX_RUNS {
+            return Err(Issue::new(
+                "runs",
+                format!("must be at most {MAX_RUNS}, got {}", self.runs),
+                "split the study into several scenarios or seeds",
+            ));
+        }
+        if let Some(m) = self.goal.max_steps {
+            if m > MAX_STEPS {
+                return Err(Issue::new(
+                    "goal.max_steps",
+                    format!("must be at most {MAX_STEPS}, got {m}"),
+                    "use a smaller step cap",
+                ));
+            }
+        }
+        if self.obstacles.len() > MAX_OBSTACLES {
+            return Err(Issue::new(
+                "obstacles",
+                format!(
+                    "at most {MAX_OBSTACLES} obstacles, got {}",
+                    self.obstacles.len()
+                ),
+                "merge or drop obstacles",
+            ));
+        }
+        let mut points = vec![
+            ("field.min", self.field.min),
+            ("field.max", self.field.max),
+            ("goal.center", self.goal.center),
+            ("flock.spawn_min", self.flock.spawn_min),
+            ("flock.spawn_max", self.flock.spawn_max),
+            ("dog.start", self.dog_start),
+        ];
+        if let Some(o) = self.dog_offset_from_flock {
+            points.push(("dog.offset_from_flock", o));
+        }
+        let obstacle_centers: Vec<(String, Vec2)> = self
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| (format!("obstacles[{i}].center"), o.center))
+            .collect();
+        let lengths = [("goal.radius".to_string(), self.goal.radius)]
+            .into_iter()
+            .chain(
+                self.obstacles
+                    .iter()
+                    .enumerate()
+                    .map(|(i, o)| (format!("obstacles[{i}].radius"), o.radius)),
+            );
+        let coords = points
+            .iter()
+            .map(|&(f, p)| (f.to_string(), p))
+            .chain(obstacle_centers)
+            .flat_map(|(f, p)| [(f.clone(), p.x), (f, p.y)])
+            .chain(lengths);
+        for (field, v) in coords {
+            if v.is_finite() && v.abs() > MAX_COORD {
+                return Err(Issue::new(
+                    field,
+                    format!("{v} is beyond the ±{MAX_COORD} a coordinate or radius may have"),
+                    "rescale the scene to within ±1e6",
+                ));
+            }
         }
         if self.seed > MAX_SEED {
             return Err(Issue::new(
@@ -609,6 +781,7 @@ impl Scenario {
                 ));
             }
         }
+        self.check_spawn_room()?;
         if let Err(e) = self.model.validate() {
             return Err(Issue::new(
                 format!("model.{}", e.field),
@@ -647,6 +820,46 @@ impl Scenario {
             });
         }
         Ok(())
+    }
+
+    /// The spawn region must be at least 1 % free of obstacles (on a 64 × 64 grid of points),
+    /// the same test for every run: the spawner draws uniformly and rejects points inside
+    /// obstacles, with a budget of 1000 tries per sheep, so a region almost covered would make
+    /// some runs fail to start, and `validate` would accept a file that `run` rejects.
+    fn check_spawn_room(&self) -> Result<(), Issue> {
+        const G: usize = 64;
+        let fl = &self.flock;
+        if self.obstacles.is_empty() {
+            return Ok(());
+        }
+        let mut covered_by = vec![0usize; self.obstacles.len()];
+        let mut free = 0;
+        for j in 0..G {
+            for i in 0..G {
+                let u = Vec2::new((i as f64 + 0.5) / G as f64, (j as f64 + 0.5) / G as f64);
+                let p = fl.spawn_min + (fl.spawn_max - fl.spawn_min) * u;
+                match self.obstacles.iter().position(|o| o.contains(p)) {
+                    Some(k) => covered_by[k] += 1,
+                    None => free += 1,
+                }
+            }
+        }
+        if free * 100 >= G * G {
+            return Ok(());
+        }
+        let worst = (0..covered_by.len())
+            .max_by_key(|&k| covered_by[k])
+            .unwrap_or(0);
+        Err(Issue::new(
+            format!("obstacles[{worst}].center"),
+            format!(
+                "obstacles cover {:.1} % of the spawn region {} (this one {:.1} %); at least 1 % must be free",
+                100.0 * (G * G - free) as f64 / (G * G) as f64,
+                rect(fl.spawn_min, fl.spawn_max),
+                100.0 * covered_by[worst] as f64 / (G * G) as f64
+            ),
+            "move or shrink the obstacle, or move the spawn region",
+        ))
     }
 
     /// The scenario as a TOML file that [`Scenario::from_toml_str`] reads back to an equal
@@ -772,7 +985,42 @@ fn positive(field: &str, v: f64) -> Result<(), Issue> {
 
 // ---- The file format -------------------------------------------------------------------------
 
-type Point = Spanned<[f64; 2]>;
+type Point = Spanned<Pair>;
+
+/// `[x, y]`: exactly two numbers. (serde's `[f64; 2]` reads the first two elements of a longer
+/// TOML array and ignores the rest, so `[1, 2, 3]` would pass.)
+#[derive(Debug, Clone, Copy)]
+struct Pair([f64; 2]);
+
+impl<'de> Deserialize<'de> for Pair {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct PairVisitor;
+        impl<'de> serde::de::Visitor<'de> for PairVisitor {
+            type Value = Pair;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a point [x, y] of two numbers")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Pair, A::Error> {
+                use serde::de::Error as _;
+                let x = seq
+                    .next_element::<f64>()?
+                    .ok_or_else(|| A::Error::invalid_length(0, &self))?;
+                let y = seq
+                    .next_element::<f64>()?
+                    .ok_or_else(|| A::Error::invalid_length(1, &self))?;
+                let mut n = 2;
+                while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                    n += 1;
+                }
+                if n != 2 {
+                    return Err(A::Error::invalid_length(n, &self));
+                }
+                Ok(Pair([x, y]))
+            }
+        }
+        d.deserialize_seq(PairVisitor)
+    }
+}
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -790,7 +1038,7 @@ struct FileScenario {
     #[serde(default)]
     obstacles: Vec<Spanned<FileObstacle>>,
     model: Option<Spanned<BTreeMap<Spanned<String>, Spanned<toml::Value>>>>,
-    planner: Option<Spanned<Unswdst1Config>>,
+    planner: Option<Spanned<BTreeMap<Spanned<String>, Spanned<toml::Value>>>>,
 }
 
 #[derive(Deserialize)]
@@ -897,7 +1145,7 @@ struct OutObstacle {
 type Spans = BTreeMap<String, Range<usize>>;
 
 fn v2(p: &Point) -> Vec2 {
-    let [x, y] = *p.get_ref();
+    let [x, y] = p.get_ref().0;
     Vec2::new(x, y)
 }
 
@@ -1022,7 +1270,10 @@ impl FileScenario {
             None => Unswdst1Config::default(),
             Some(p) => {
                 put("planner", p.span());
-                p.get_ref().clone()
+                for (k, v) in p.get_ref() {
+                    put(&format!("planner.{}", k.get_ref()), v.span());
+                }
+                planner_settings(text, origin, p.get_ref())?
             }
         };
         let name = self.name.unwrap_or_else(|| {
@@ -1146,6 +1397,48 @@ fn model_params(
         })
 }
 
+/// The `[planner]` section, key by key, so that an unknown key or a wrong type is reported at
+/// its own line (not the section header's).
+fn planner_settings(
+    text: &str,
+    origin: &str,
+    keys: &BTreeMap<Spanned<String>, Spanned<toml::Value>>,
+) -> Result<Unswdst1Config, ScenarioError> {
+    let at = |span: Range<usize>, key: &str, e: toml::de::Error| {
+        let first = e.message().trim().lines().next().unwrap_or("").to_string();
+        let (message, hint) = explain(&first);
+        ScenarioError {
+            origin: origin.into(),
+            line: Some(line_of(text, span.start)),
+            field: format!("planner.{key}"),
+            message,
+            hint,
+            kind: ErrorKind::Syntax,
+        }
+    };
+    let mut all = toml::Table::new();
+    for (k, v) in keys {
+        let key = k.get_ref();
+        let single = toml::Table::from_iter([(key.clone(), v.get_ref().clone())]);
+        if let Err(e) = toml::Value::Table(single).try_into::<Unswdst1Config>() {
+            let unknown = e.message().starts_with("unknown field");
+            let span = if unknown { k.span() } else { v.span() };
+            return Err(at(span, key, e));
+        }
+        all.insert(key.clone(), v.get_ref().clone());
+    }
+    toml::Value::Table(all)
+        .try_into::<Unswdst1Config>()
+        .map_err(|e| ScenarioError {
+            origin: origin.into(),
+            line: None,
+            field: "planner".into(),
+            message: e.message().trim().to_string(),
+            hint: "check the [planner] section".into(),
+            kind: ErrorKind::Syntax,
+        })
+}
+
 /// The span of `field`, or of its closest recorded parent (`obstacles[2].radius` →
 /// `obstacles[2]` → `obstacles`).
 fn lookup_span(spans: &Spans, field: &str) -> Option<Range<usize>> {
@@ -1227,7 +1520,20 @@ fn syntax_error(text: &str, origin: &str, e: &toml::de::Error) -> ScenarioError 
     let span = e.span();
     let raw = e.message().trim();
     let first = raw.lines().next().unwrap_or(raw).trim();
-    let (message, hint) = explain(first);
+    let (message, hint) = if first.is_empty() {
+        match text.find(|c: char| c.is_control() && !matches!(c, '\n' | '\r' | '\t')) {
+            Some(at) => (
+                format!(
+                    "control character U+{:04X} at byte {at}",
+                    text[at..].chars().next().map_or(0, u32::from)
+                ),
+                "remove it: TOML allows no control characters outside escapes".into(),
+            ),
+            None => ("not valid TOML".into(), "fix the TOML syntax".into()),
+        }
+    } else {
+        explain(first)
+    };
     ScenarioError {
         origin: origin.into(),
         line: span.as_ref().map(|s| line_of(text, s.start)),
@@ -1280,9 +1586,10 @@ fn explain(msg: &str) -> (String, String) {
             "write a value of the expected type".into(),
         );
     }
-    if msg.starts_with("invalid length") {
+    if let Some(rest) = msg.strip_prefix("invalid length ") {
+        let n = rest.split(',').next().unwrap_or(rest);
         return (
-            msg.to_string(),
+            format!("must be a point [x, y] of exactly two numbers, got {n} elements"),
             "write a point as two numbers, e.g. [10.0, 20.0]".into(),
         );
     }

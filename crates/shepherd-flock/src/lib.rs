@@ -52,7 +52,7 @@ pub use dog::{
     unswdst_collect_target,
 };
 pub use obstacles::{obstacle_repulsion, resolve_position, MAX_RESOLVE_PASSES};
-pub use params::{ModelKind, ModelParams, NeighbourRule, ParamsError};
+pub use params::{ModelKind, ModelParams, NeighbourRule, ParamsError, MAX_LENGTH, MAX_WEIGHT};
 pub use policy::{DogCommand, DogMode, HerdingPolicy, StrombomPolicy, UnswdstPolicy, WorldView};
 pub use rand_chacha::ChaCha8Rng;
 pub use record::{AgentRecord, Frame, NoRecorder, Recorder, Trajectory, TrajectoryFrame};
@@ -62,5 +62,5 @@ pub use scene::{
 };
 pub use shepherd_geom::math::Vec2;
 pub use shepherd_geom::Circle;
-pub use simulation::{ModeCounts, RunOutcome, Simulation};
+pub use simulation::{Divergence, ModeCounts, RunOutcome, Simulation};
 pub use vecmath::{random_unit, unit};

@@ -139,6 +139,13 @@ impl Default for ModelParams {
     }
 }
 
+/// The largest length a parameter may have (ranges, step lengths, offsets): 10⁶.
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// The largest weight or factor a parameter may have (and the largest initial velocity
+/// component, in absolute value): 1000.
+pub const MAX_WEIGHT: f64 = 1e3;
+
 /// The fields both models read, as named in files.
 const COMMON_KEYS: [&str; 15] = [
     "kind",
@@ -239,7 +246,9 @@ pub struct ParamsError {
 
 impl ModelParams {
     /// Checks every field: finite, non-negative, strictly positive where a zero would make the
-    /// model meaningless (ranges and step lengths), `p` and the neighbour fraction in `[0, 1]`.
+    /// model meaningless (ranges and step lengths), lengths at most [`MAX_LENGTH`], weights and
+    /// factors at most [`MAX_WEIGHT`] (so that every run stays finite), `p` and the neighbour
+    /// fraction in `[0, 1]`, a neighbour count at most 10⁶.
     pub fn validate(&self) -> Result<(), ParamsError> {
         let positive = [
             ("sheep_dog_range", self.sheep_dog_range),
@@ -286,6 +295,24 @@ impl ModelParams {
                 });
             }
         }
+        // Upper limits, so that every run stays finite: lengths (ranges, steps, offsets) up to
+        // MAX_LENGTH, weights and factors up to MAX_WEIGHT.
+        let is_length =
+            |f: &str| f.ends_with("range") || f.ends_with("step") || f == "point_offset";
+        for (field, value) in positive.into_iter().chain(non_negative) {
+            let (max, reason) = if is_length(field) {
+                (MAX_LENGTH, "must be at most 1e6")
+            } else {
+                (MAX_WEIGHT, "must be at most 1000")
+            };
+            if value > max {
+                return Err(ParamsError {
+                    field,
+                    value,
+                    reason,
+                });
+            }
+        }
         let [lo, hi] = self.initial_velocity;
         for value in [lo, hi] {
             if !value.is_finite() {
@@ -293,6 +320,13 @@ impl ModelParams {
                     field: "initial_velocity",
                     value,
                     reason: "must be finite",
+                });
+            }
+            if value.abs() > MAX_WEIGHT {
+                return Err(ParamsError {
+                    field: "initial_velocity",
+                    value,
+                    reason: "each bound must be within [-1000, 1000]",
                 });
             }
         }
@@ -321,6 +355,11 @@ impl ModelParams {
                 field: "neighbours",
                 value: 0.0,
                 reason: "count must be at least 1",
+            }),
+            NeighbourRule::Count(k) if k > 1_000_000 => Err(ParamsError {
+                field: "neighbours",
+                value: k as f64,
+                reason: "count must be at most 1000000",
             }),
             _ => Ok(()),
         }
@@ -408,6 +447,61 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(p.validate().unwrap_err().field, "neighbours");
+        // Finite but absurd values (the hardening issue: sheep_step = 1.79e308 made positions
+        // infinite, dog_step = 1e300 wrote 300-digit coordinates).
+        for (p, field) in [
+            (
+                ModelParams {
+                    sheep_step: 1.79e308,
+                    ..Default::default()
+                },
+                "sheep_step",
+            ),
+            (
+                ModelParams {
+                    dog_step: 1e300,
+                    ..Default::default()
+                },
+                "dog_step",
+            ),
+            (
+                ModelParams {
+                    sheep_dog_range: 2e6,
+                    ..Default::default()
+                },
+                "sheep_dog_range",
+            ),
+            (
+                ModelParams {
+                    inertia_weight: 1001.0,
+                    ..Default::default()
+                },
+                "inertia_weight",
+            ),
+            (
+                ModelParams {
+                    initial_velocity: [-2e3, 0.0],
+                    ..ModelParams::authors()
+                },
+                "initial_velocity",
+            ),
+            (
+                ModelParams {
+                    neighbours: NeighbourRule::Count(usize::MAX),
+                    ..Default::default()
+                },
+                "neighbours",
+            ),
+        ] {
+            assert_eq!(p.validate().unwrap_err().field, field);
+        }
+        // The limits themselves are accepted.
+        let p = ModelParams {
+            sheep_step: MAX_LENGTH,
+            inertia_weight: MAX_WEIGHT,
+            ..Default::default()
+        };
+        p.validate().unwrap();
     }
 
     #[test]

@@ -7,7 +7,7 @@ use crate::obstacles::{obstacle_repulsion, resolve_position};
 use crate::params::{ModelKind, ModelParams};
 use crate::policy::{DogMode, HerdingPolicy, WorldView};
 use crate::record::{Frame, Recorder};
-use crate::scene::{Field, Goal, Setup, SetupError};
+use crate::scene::{AgentKind, Field, Goal, Setup, SetupError};
 use crate::vecmath::{random_unit, unit};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -58,6 +58,33 @@ impl ModeCounts {
     }
 }
 
+/// The first agent whose position stopped being finite, and when (see
+/// [`Simulation::diverged`]). Validated parameters and positions keep every run finite; this is
+/// the guard that turns a violation of that into a stop instead of a run of NaNs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Divergence {
+    /// The step after which the position was non-finite (1 = the first step).
+    pub step: u64,
+    /// Sheep or dog.
+    pub kind: AgentKind,
+    /// Its index.
+    pub index: usize,
+}
+
+impl std::fmt::Display for Divergence {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let kind = match self.kind {
+            AgentKind::Sheep => "sheep",
+            AgentKind::Dog => "dog",
+        };
+        write!(
+            f,
+            "the position of {kind} {} became non-finite at step {}",
+            self.index, self.step
+        )
+    }
+}
+
 /// The result of [`Simulation::run`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RunOutcome {
@@ -75,6 +102,9 @@ pub struct RunOutcome {
     pub sheep_in_goal: usize,
     /// Dog-steps per mode during this run.
     pub modes: ModeCounts,
+    /// Set if the run stopped because a position became non-finite (never with validated
+    /// inputs; `success` is then false).
+    pub diverged: Option<Divergence>,
 }
 
 /// A running simulation: sheep, dog(s), obstacles, field, goal and the seeded RNG streams.
@@ -99,6 +129,7 @@ pub struct Simulation {
     next_headings: Vec<Vec2>,
     dog_next: Vec<Vec2>,
     scratch: SheepScratch,
+    diverged: Option<Divergence>,
 }
 
 impl Simulation {
@@ -141,6 +172,7 @@ impl Simulation {
             rng_sheep: stream(STREAM_SHEEP),
             rng_dogs: stream(STREAM_DOGS),
             rng_policy: stream(STREAM_POLICY),
+            diverged: None,
         })
     }
 
@@ -192,6 +224,11 @@ impl Simulation {
     /// Largest distance from the GCM to a sheep.
     pub fn spread(&self) -> f64 {
         flock_spread(&self.sheep, self.gcm())
+    }
+    /// The first agent whose position became non-finite, if one did; [`run`](Self::run) stops
+    /// then.
+    pub fn diverged(&self) -> Option<Divergence> {
+        self.diverged
     }
     /// Whether the goal's success criterion holds now.
     pub fn is_success(&self) -> bool {
@@ -314,6 +351,19 @@ impl Simulation {
         std::mem::swap(&mut self.headings, &mut self.next_headings);
         self.dogs.copy_from_slice(&self.dog_next);
         self.steps += 1;
+        if self.diverged.is_none() {
+            let bad = |agents: &[Vec2], kind| {
+                agents
+                    .iter()
+                    .position(|p| !p.is_finite())
+                    .map(|index| Divergence {
+                        step: self.steps,
+                        kind,
+                        index,
+                    })
+            };
+            self.diverged = bad(&self.sheep, AgentKind::Sheep).or(bad(&self.dogs, AgentKind::Dog));
+        }
     }
 
     /// Runs until the goal's success criterion holds or the step cap (`goal.max_steps`, counted
@@ -331,7 +381,7 @@ impl Simulation {
             if self.is_success() {
                 break true;
             }
-            if self.steps >= self.goal.max_steps {
+            if self.steps >= self.goal.max_steps || self.diverged.is_some() {
                 break false;
             }
             self.step(policy);
@@ -349,6 +399,66 @@ impl Simulation {
             final_gcm_to_goal: g.distance(self.goal.region.center),
             sheep_in_goal: self.sheep.iter().filter(|&&s| self.goal.within(s)).count(),
             modes,
+            diverged: self.diverged,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::policy::UnswdstPolicy;
+    use crate::record::NoRecorder;
+    use crate::scene::SuccessCriterion;
+
+    fn sim() -> Simulation {
+        let setup = Setup {
+            params: ModelParams::default(),
+            sheep: vec![
+                Vec2::new(10.0, 0.0),
+                Vec2::new(12.0, 3.0),
+                Vec2::new(9.0, 5.0),
+            ],
+            dogs: vec![Vec2::new(40.0, 40.0)],
+            obstacles: Vec::new(),
+            field: Field::Open,
+            goal: Goal {
+                region: Circle::new(Vec2::new(-100.0, 0.0), 5.0),
+                criterion: SuccessCriterion::AllSheep,
+                max_steps: 50,
+            },
+        };
+        Simulation::new(setup, 3).unwrap()
+    }
+
+    #[test]
+    fn a_run_whose_state_goes_non_finite_stops_and_names_the_agent() {
+        // Validated inputs keep every position finite (no public way in), so the state is
+        // corrupted from inside: sheep 1 becomes NaN before the first step.
+        let mut s = sim();
+        s.sheep[1] = Vec2::NAN;
+        let out = s.run(&mut UnswdstPolicy, &mut NoRecorder);
+        let d = out.diverged.expect("the divergence is reported");
+        assert_eq!((d.step, d.kind, d.index), (1, AgentKind::Sheep, 1));
+        assert_eq!(
+            d.to_string(),
+            "the position of sheep 1 became non-finite at step 1"
+        );
+        assert!(!out.success);
+        assert_eq!(out.steps, 1, "the run stops at once");
+        // A dog, later: the first divergence is kept.
+        let mut s = sim();
+        s.step(&mut UnswdstPolicy);
+        s.dogs[0] = Vec2::new(f64::INFINITY, 0.0);
+        s.step(&mut UnswdstPolicy);
+        assert_eq!(
+            s.diverged().map(|d| (d.step, d.kind)),
+            Some((2, AgentKind::Dog))
+        );
+        // A clean run reports none.
+        assert_eq!(
+            sim().run(&mut UnswdstPolicy, &mut NoRecorder).diverged,
+            None
+        );
     }
 }
