@@ -1,9 +1,16 @@
 //! Errors: opaque structs with a private kind (as rayon's `ThreadPoolBuildError`).
+//!
+//! Written by hand rather than with `thiserror`: the crate depends on nothing but `rand` (and
+//! optionally `rayon`), and the two `Display`/`Error` impls are all `thiserror` would generate.
 
 use std::fmt;
 
+use crate::{De, ParameterControl};
+
 /// An invalid setting, found by [`DeBuilder::build`](crate::DeBuilder::build) or, for settings
-/// that depend on the problem (dimension, bounds), when a run starts.
+/// that depend on the problem (dimension, bounds, population × dimension), when a run starts.
+///
+/// [`ConfigError::field`] names the setting; the message also gives the value and its range.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConfigError {
     kind: ConfigErrorKind,
@@ -13,42 +20,112 @@ pub struct ConfigError {
 pub(crate) enum ConfigErrorKind {
     Population(usize),
     ZeroGenerations,
-    TooFewEvaluations { max: usize, population: usize },
+    TooFewEvaluations {
+        max: usize,
+        population: usize,
+    },
+    EvaluationOverflow {
+        generations: usize,
+        population: usize,
+    },
     ZeroStagnation,
     NoBudget,
     NanTarget,
     PFraction(f64),
     F(f64),
     Cr(f64),
-    MemorySize,
+    MemorySize(usize),
     Dimension,
-    Bounds { j: usize, lo: f64, hi: f64 },
+    TooLarge {
+        population: usize,
+        dimension: usize,
+    },
+    Bounds {
+        j: usize,
+        lo: f64,
+        hi: f64,
+    },
 }
 
 impl ConfigError {
     pub(crate) fn new(kind: ConfigErrorKind) -> Self {
         Self { kind }
     }
+
+    /// The setting at fault, as the builder (or [`Problem`](crate::Problem)) names it:
+    /// `"population"`, `"max_generations"`, `"max_evaluations"`, `"stagnation"`, `"target"`,
+    /// `"p"` (the strategy's p-best fraction), `"f"`, `"cr"`, `"memory_size"` (the control's),
+    /// `"dimension"`, `"bounds"`.
+    ///
+    /// A missing budget (`unlimited_generations()` without `max_evaluations`) is
+    /// `"max_evaluations"`; an evaluation count `population × (max_generations + 1)` that
+    /// overflows is `"max_generations"`; `population × dimension` above
+    /// [`De::MAX_POPULATION_X_DIMENSION`] is `"population"` (the setting of the two).
+    pub fn field(&self) -> &'static str {
+        use ConfigErrorKind as K;
+        match self.kind {
+            K::Population(_) | K::TooLarge { .. } => "population",
+            K::ZeroGenerations | K::EvaluationOverflow { .. } => "max_generations",
+            K::TooFewEvaluations { .. } | K::NoBudget => "max_evaluations",
+            K::ZeroStagnation => "stagnation",
+            K::NanTarget => "target",
+            K::PFraction(_) => "p",
+            K::F(_) => "f",
+            K::Cr(_) => "cr",
+            K::MemorySize(_) => "memory_size",
+            K::Dimension => "dimension",
+            K::Bounds { .. } => "bounds",
+        }
+    }
 }
 
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use ConfigErrorKind as K;
+        write!(f, "{}: ", self.field())?;
         match &self.kind {
-            K::Population(n) => write!(f, "population must be at least 4, got {n}"),
+            K::Population(n) => write!(
+                f,
+                "the population must be in 4..={}, got {n}",
+                De::MAX_POPULATION
+            ),
             K::ZeroGenerations => write!(f, "the maximum number of generations must be at least 1"),
             K::TooFewEvaluations { max, population } => write!(
                 f,
                 "the maximum number of evaluations ({max}) must be at least the population ({population})"
             ),
+            K::EvaluationOverflow {
+                generations,
+                population,
+            } => write!(
+                f,
+                "{generations} generations of population {population} (population × \
+                 (generations + 1) evaluations) overflow usize; set max_evaluations instead"
+            ),
             K::ZeroStagnation => write!(f, "the stagnation limit must be at least 1 generation"),
-            K::NoBudget => write!(f, "set a maximum number of generations or of evaluations"),
+            K::NoBudget => write!(
+                f,
+                "unlimited generations need a maximum number of evaluations (a run must be bounded)"
+            ),
             K::NanTarget => write!(f, "the target objective is NaN"),
             K::PFraction(p) => write!(f, "the p-best fraction must be in (0, 1], got {p}"),
             K::F(v) => write!(f, "F must be in (0, 2], got {v}"),
             K::Cr(v) => write!(f, "Cr must be in [0, 1], got {v}"),
-            K::MemorySize => write!(f, "the memory size H must be at least 1"),
+            K::MemorySize(h) => write!(
+                f,
+                "the memory size H must be in 1..={}, got {h}",
+                ParameterControl::MAX_MEMORY_SIZE
+            ),
             K::Dimension => write!(f, "the problem dimension is 0"),
+            K::TooLarge {
+                population,
+                dimension,
+            } => write!(
+                f,
+                "population ({population}) × dimension ({dimension}) exceeds the limit of {} \
+                 values (De::MAX_POPULATION_X_DIMENSION)",
+                De::MAX_POPULATION_X_DIMENSION
+            ),
             K::Bounds { j, lo, hi } => write!(
                 f,
                 "bounds of variable {j} are invalid: [{lo}, {hi}] (need finite lo ≤ hi)"

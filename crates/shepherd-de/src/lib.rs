@@ -32,7 +32,12 @@
 //! SHADE's archive ([`Strategy::CurrentToPBestArchive`]), fixed parameters and SHADE's weights
 //! ([`ParameterControl`], [`Weights`]).
 //!
-//! - Configure with [`De::builder`]; invalid settings are [`ConfigError`]s, never panics.
+//! - Configure with [`De::builder`]; invalid settings are [`ConfigError`]s naming the setting
+//!   ([`ConfigError::field`]), never panics; every numeric setting has a checked range ([`De`]).
+//! - Budget: the default of 150 generations applies only while no budget is set, so
+//!   `max_evaluations(n)` alone runs `n` evaluations; with both limits the first reached stops.
+//! - Several constraints: make `violation` the sum of each constraint's positive violation (0
+//!   iff all hold; see [`Evaluation`]).
 //! - Run with [`De::solve`] (a `u64` seed for a [`rand_chacha::ChaCha8Rng`]; same seed, same
 //!   result, bit for bit), [`De::solve_with_observer`] or [`De::solve_with_rng`].
 //! - An evaluation error aborts the run: [`SolveError::evaluation_error`].

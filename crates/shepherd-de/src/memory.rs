@@ -45,7 +45,8 @@ pub enum ParameterControl {
         /// Crossover rate.
         cr: f64,
     },
-    /// Success-history adaptation with a memory of `memory_size` cells (≥ 1), all starting at 0.5.
+    /// Success-history adaptation with a memory of `memory_size` cells
+    /// (`1..=`[`ParameterControl::MAX_MEMORY_SIZE`]), all starting at 0.5.
     SuccessHistory {
         /// Number of memory cells H.
         memory_size: usize,
@@ -62,6 +63,10 @@ impl ParameterControl {
     /// noise of one generation's ~30 samples; SHADE's H = population (100) was tuned for budgets
     /// of 10⁴·D evaluations.
     pub const DEFAULT_MEMORY_SIZE: usize = 5;
+
+    /// The largest accepted memory size H (as [`De::MAX_POPULATION`](crate::De::MAX_POPULATION):
+    /// SHADE's H = NP is the largest in common use).
+    pub const MAX_MEMORY_SIZE: usize = 100_000;
 
     /// The paper's control: success history, H = 5, constraint-aware weights.
     pub const fn paper() -> Self {

@@ -1,9 +1,56 @@
 /// The value of one candidate: its objective (minimised) and its total constraint violation.
+///
+/// # Several constraints in one `violation`
+///
+/// The DE sees a single violation, so a problem with constraints gᵢ(x) ≤ 0 (i = 1…m) and
+/// hⱼ(x) = 0 combines them into the **sum of each constraint's positive violation**:
+///
+/// `violation = Σᵢ max(0, gᵢ(x)) / sᵢ + Σⱼ max(0, |hⱼ(x)| − ε) / sⱼ`
+///
+/// with optional per-constraint scales `s > 0` (1 if the constraints share a unit; otherwise a
+/// typical magnitude of each, so that metres do not drown radians) and a tolerance `ε ≥ 0` for
+/// equalities. Why this form keeps the feasibility rules correct: every term is ≥ 0 and is 0
+/// exactly when its constraint holds, and a sum of non-negative terms is 0 exactly when every term
+/// is, so **`violation == 0` iff all constraints hold**: [`Evaluation::is_feasible`] and "a
+/// feasible candidate beats an infeasible one" mean what they should, and between two infeasible
+/// candidates the one closer to the feasible region (in every constraint together) wins. A
+/// positive scale changes how infeasible candidates are ranked, never which are feasible.
+///
+/// Avoid a signed sum `Σ gᵢ(x)` or `max(0, Σ gᵢ(x))`: a constraint satisfied with slack (gᵢ < 0)
+/// would cancel another's violation and an infeasible point could report 0. The maximum of the
+/// positive parts is also 0 iff all hold, but it ignores every constraint but the worst, so the
+/// sum gives selection more to work with. This is the usual form: Deb (2000), "An efficient
+/// constraint handling method for genetic algorithms" (sum of the bracket operators of normalised
+/// constraints); the CEC 2006 benchmark (Liang et al. 2006) averages the same terms, with
+/// ε = 10⁻⁴.
+///
+/// A NaN or negative violation is *invalid* (worse than every valid evaluation, see
+/// [`feasibility_cmp`](crate::feasibility_cmp)); `+∞` is allowed.
+///
+/// ```
+/// use shepherd_de::Evaluation;
+///
+/// /// x₀ + x₁ ≤ 1 (unit 1) and x₀ ≥ 0.2 (unit 0.1, so a scale of 0.1): each term ≥ 0.
+/// fn evaluation(x: &[f64]) -> Evaluation {
+///     let g = [(x[0] + x[1] - 1.0, 1.0), (0.2 - x[0], 0.1)];
+///     Evaluation {
+///         objective: -x[0] - 2.0 * x[1],
+///         violation: g.iter().map(|&(g, s)| g.max(0.0) / s).sum(),
+///     }
+/// }
+/// assert!(evaluation(&[0.5, 0.5]).is_feasible()); // both hold (the first with equality)
+/// assert!(evaluation(&[0.3, 0.2]).is_feasible()); // slack in both
+/// // The first's slack does not hide the second's violation: a signed sum would give
+/// // −0.85 + 0.5 < 0, i.e. "feasible"; the sum of positive parts gives 0.5.
+/// assert!(!evaluation(&[0.15, 0.0]).is_feasible());
+/// assert!((evaluation(&[0.15, 0.0]).violation - 0.5).abs() < 1e-12);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
     /// Objective value, minimised.
     pub objective: f64,
-    /// Total constraint violation, ≥ 0; exactly 0 means feasible.
+    /// Total constraint violation, ≥ 0; exactly 0 means feasible. With several constraints, the
+    /// sum of each one's positive violation (see [`Evaluation`]).
     pub violation: f64,
 }
 
@@ -26,11 +73,19 @@ impl Evaluation {
 ///
 /// Only [`Problem::dimension`], [`Problem::bounds`] and [`Problem::evaluate`] are required;
 /// [`Problem::evaluate_population`] may be overridden to evaluate a whole population at once.
+///
+/// Constraints other than the bounds go into [`Evaluation::violation`]; several constraints are
+/// combined into the sum of their positive violations, optionally scaled per constraint, so that
+/// the violation is 0 exactly when all of them hold (see [`Evaluation`]).
+///
+/// `dimension() × population` must be at most
+/// [`De::MAX_POPULATION_X_DIMENSION`](crate::De::MAX_POPULATION_X_DIMENSION); a run checks it
+/// before reading the bounds or allocating anything of that size.
 pub trait Problem {
     /// The error an evaluation can fail with.
     type Error: std::error::Error + Send + Sync + 'static;
 
-    /// Number of decision variables (> 0).
+    /// Number of decision variables (> 0; see the size limit above).
     fn dimension(&self) -> usize;
 
     /// `(lower, upper)` bounds of decision variable `j` (`j < dimension()`).

@@ -53,6 +53,18 @@ impl De {
         if d == 0 {
             return Err(SolveError::config(ConfigErrorKind::Dimension));
         }
+        // Checked before anything of size d is allocated: the run's memory is bounded by
+        // De::MAX_POPULATION_X_DIMENSION, whatever dimension the problem reports.
+        if self
+            .population
+            .checked_mul(d)
+            .is_none_or(|n| n > De::MAX_POPULATION_X_DIMENSION)
+        {
+            return Err(SolveError::config(ConfigErrorKind::TooLarge {
+                population: self.population,
+                dimension: d,
+            }));
+        }
         let mut lower = Vec::with_capacity(d);
         let mut upper = Vec::with_capacity(d);
         for j in 0..d {
@@ -120,8 +132,15 @@ impl De {
         let mut s_cr = Vec::with_capacity(np);
         let mut s_w = Vec::with_capacity(np);
         let mut s_case = Vec::with_capacity(np);
-        let mut history =
-            Vec::with_capacity(self.max_generations.map_or(1024, |g| g.min(1 << 16)) + 1);
+        // At most this many generations run: the generation limit, or the evaluation limit's
+        // (NP trials per generation, the last one partial). Only the capacity depends on it.
+        let by_evaluations = self.max_evaluations.map(|m| (m - np).div_ceil(np));
+        let generation_bound = match (self.max_generations, by_evaluations) {
+            (Some(g), Some(e)) => g.min(e),
+            (Some(g), None) | (None, Some(g)) => g,
+            (None, None) => 1024,
+        };
+        let mut history = Vec::with_capacity(generation_bound.min(1 << 16) + 1);
         history.push(best_eval);
 
         let mut generation = 0usize;
