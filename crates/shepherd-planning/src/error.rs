@@ -22,6 +22,15 @@ pub enum ExactError {
         /// Index of the circle.
         index: usize,
     },
+    /// More circles than [`MAX_EXACT_CIRCLES`](crate::MAX_EXACT_CIRCLES) (the visibility
+    /// graph costs O(n³) time and O(n²) memory).
+    #[error("the exact reference takes at most {max} circles, got {got}")]
+    TooManyCircles {
+        /// The number of circles given.
+        got: usize,
+        /// The largest supported number.
+        max: usize,
+    },
     /// The circles separate the start from the target.
     #[error("no collision-free path from start to target")]
     Unreachable,
@@ -53,6 +62,14 @@ pub enum ProblemError {
     InvalidCircle {
         /// Index of the circle (sheep first, then obstacles, in stage 1).
         index: usize,
+    },
+    /// More circles (stage 1: sheep + obstacles) than [`MAX_CIRCLES`](crate::MAX_CIRCLES).
+    #[error("at most {max} circles (sheep + obstacles) per problem, got {got}")]
+    TooManyCircles {
+        /// The number of circles given.
+        got: usize,
+        /// The largest supported number.
+        max: usize,
     },
     /// The flock radius is not finite and ≥ 0.
     #[error("the flock radius must be finite and >= 0")]

@@ -14,6 +14,13 @@ use shepherd_geom::{Circle, PathError, PathSampler};
 /// in a stack array of this many points (8 KiB), so evaluation never allocates.
 pub const MAX_SAMPLES: usize = 512;
 
+/// The largest number of circles a [`PathProblem`] accepts (stage 1: sheep + obstacles).
+/// Building the culling grid costs ≤ 128² cell tests per circle and its memory grows with the
+/// cells each circle reaches (≲ 150 MB at this count in the worst arrangement); an evaluation
+/// tests each sample against the circles of its cell. 10 000 random obstacles made one stage-2
+/// plan take minutes; 2 000 is far above any scene of the paper (≤ 80 sheep + 13 obstacles).
+pub const MAX_CIRCLES: usize = 2_000;
+
 /// Paths with at most this many samples use a per-thread scratch buffer of this size (zeroing
 /// even a small stack buffer, 3 KiB with the segment lengths, cost ≈ 200 instructions per
 /// evaluation of ≈ 9 k); longer ones a zeroed stack buffer of [`MAX_SAMPLES`].
@@ -94,8 +101,9 @@ impl PathProblem {
     /// A problem among `circles` with violation offset `offset` (`R` above; 0 for stage 1).
     ///
     /// # Errors
-    /// See [`ProblemError`]. The start or target inside a circle is *not* an error: the DE
-    /// then minimises the violation.
+    /// See [`ProblemError`]; more than [`MAX_CIRCLES`] circles is
+    /// [`ProblemError::TooManyCircles`]. The start or target inside a circle is *not* an
+    /// error: the DE then minimises the violation.
     pub fn new(
         start: Vec2,
         target: Vec2,
@@ -123,6 +131,12 @@ impl PathProblem {
         }
         if !(offset.is_finite() && offset >= 0.0) {
             return Err(ProblemError::InvalidFlockRadius);
+        }
+        if circles.len() > MAX_CIRCLES {
+            return Err(ProblemError::TooManyCircles {
+                got: circles.len(),
+                max: MAX_CIRCLES,
+            });
         }
         for (index, c) in circles.iter().enumerate() {
             if !(c.center.is_finite() && c.radius.is_finite() && c.radius > 0.0) {
@@ -152,7 +166,8 @@ impl PathProblem {
     /// count the sheep first, then the obstacles.
     ///
     /// # Errors
-    /// As [`PathProblem::new`].
+    /// As [`PathProblem::new`]; [`ProblemError::TooManyCircles`] if sheep + obstacles exceed
+    /// [`MAX_CIRCLES`].
     pub fn stage1(
         dog: Vec2,
         target: Vec2,
@@ -162,6 +177,13 @@ impl PathProblem {
         bounds: FieldBounds,
         config: PathConfig,
     ) -> Result<Self, ProblemError> {
+        let got = sheep.len() + obstacles.len();
+        if got > MAX_CIRCLES {
+            return Err(ProblemError::TooManyCircles {
+                got,
+                max: MAX_CIRCLES,
+            });
+        }
         let circles: Vec<Circle> = sheep
             .iter()
             .map(|&s| Circle::new(s, safety_radius))
@@ -174,7 +196,7 @@ impl PathProblem {
     /// radius `flock_radius` clear of the obstacles (paper eq. `vio2`).
     ///
     /// # Errors
-    /// As [`PathProblem::new`].
+    /// As [`PathProblem::new`] (at most [`MAX_CIRCLES`] obstacles).
     pub fn stage2(
         gcm: Vec2,
         goal: Vec2,

@@ -164,6 +164,48 @@ fn endpoint_inside_is_an_error() {
     );
 }
 
+/// An endpoint that exact arithmetic puts outside the circle (by ≈ 1.9e-16: checked with
+/// rational arithmetic, `(px − cx)² + (py − cy)² − r²` > 0 over the exact binary values) while
+/// the floating-point squared distance is below `r²`. The squared-distance test without
+/// tolerance called it inside; it is within the documented touching tolerance (relative 1e-9),
+/// so it is accepted as start and as target, and the path goes round the circle from it.
+#[test]
+fn near_touching_endpoint_is_not_inside() {
+    let circle = c(12.345, 67.89, 7.3);
+    let p = v(18.079195921209035, 63.37236819371148);
+    // The float test that rejected it (`Circle::contains` is `|p − c|² < r²`).
+    assert!(circle.contains(p));
+    assert!((p.distance(circle.center) - 7.3).abs() < 1e-14);
+    // Straight away from the circle.
+    let away = circle.center + (p - circle.center) * 3.0;
+    let path = exact_shortest_path(p, away, &[circle], 0.0).unwrap();
+    assert!((path.length - p.distance(away)).abs() < 1e-9);
+    // To the far side: round the circle (tangent from the target, an arc from `p`).
+    let far = circle.center - (p - circle.center) * 3.0;
+    for (s, t) in [(p, far), (far, p)] {
+        let path = exact_shortest_path(s, t, &[circle], 0.0).unwrap();
+        assert_consistent(&path, s, t);
+        // Exactly: tangent length √(d² − r²) and the arc π − acos(r/d) for d = 3r.
+        let (r, d) = (7.3f64, 3.0 * 7.3);
+        let expected = (d * d - r * r).sqrt() + r * (PI - (r / d).acos());
+        assert!(
+            (path.length - expected).abs() < 1e-9,
+            "{} vs {expected}",
+            path.length
+        );
+        assert!(min_clearance(&path, &[circle], 0.0) > -1e-9);
+    }
+    // Inside beyond the tolerance is still an error.
+    let deeper = circle.center + (p - circle.center) * (1.0 - 1e-6);
+    assert_eq!(
+        exact_shortest_path(deeper, far, &[circle], 0.0),
+        Err(ExactError::EndpointInside {
+            which: "start",
+            index: 0
+        })
+    );
+}
+
 fn segment_free(a: Vec2, b: Vec2, circles: &[Circle], clearance: f64) -> bool {
     (0..=400).all(|k| {
         let q = a.lerp(b, k as f64 / 400.0);

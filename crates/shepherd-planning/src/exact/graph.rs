@@ -16,6 +16,12 @@ fn eps(r: f64) -> f64 {
     REL_EPS * r.max(1.0)
 }
 
+/// Whether `p` is strictly inside `c` beyond the touching tolerance: `|p − c| < r − eps(r)`.
+/// The one inside-test of the graph (tangent points, endpoints).
+pub(crate) fn strictly_inside(p: Vec2, c: &Circle) -> bool {
+    p.distance(c.center) < c.radius - eps(c.radius)
+}
+
 #[derive(Debug, Clone, Copy)]
 enum Edge {
     Segment,
@@ -59,7 +65,7 @@ impl<'a> Graph<'a> {
         g.try_segment(0, 1);
         for (i, c) in circles.iter().enumerate() {
             for endpoint in [0, 1] {
-                if let Some(ts) = point_tangents(g.nodes[endpoint].pos, c) {
+                if let Some(ts) = point_tangents(g.nodes[endpoint].pos, c, eps(c.radius)) {
                     for t in ts {
                         if let Some(n) = g.try_node(i, t) {
                             g.try_segment(endpoint, n);
@@ -115,7 +121,7 @@ impl<'a> Graph<'a> {
         self.circles
             .iter()
             .enumerate()
-            .any(|(k, c)| k != own && p.distance(c.center) < c.radius - eps(c.radius))
+            .any(|(k, c)| k != own && strictly_inside(p, c))
     }
 
     fn try_node(&mut self, circle: usize, t: OnCircle) -> Option<usize> {

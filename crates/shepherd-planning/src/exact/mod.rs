@@ -12,6 +12,12 @@ use crate::error::ExactError;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 
+/// The largest number of circles [`exact_shortest_path`] accepts. The tangent visibility
+/// graph tests each of the ≤ 4·n² bitangents against every circle (O(n³) time) and may keep
+/// O(n²) nodes: at this count a plan takes well under a few seconds and < 100 MB in the worst
+/// arrangement.
+pub const MAX_EXACT_CIRCLES: usize = 300;
+
 /// The shortest path from `start` to `target` that does not enter any circle of `circles`
 /// inflated by `clearance` (radius + clearance).
 ///
@@ -22,8 +28,9 @@ use shepherd_geom::Circle;
 /// # Errors
 /// Non-finite input, a negative clearance or a non-positive inflated radius
 /// ([`ExactError::InvalidInput`]); start or target strictly inside an inflated circle
-/// ([`ExactError::EndpointInside`]); no path, e.g. target enclosed by circles
-/// ([`ExactError::Unreachable`]).
+/// ([`ExactError::EndpointInside`]; on the boundary up to the relative tolerance 1e-9 is not
+/// inside); more than [`MAX_EXACT_CIRCLES`] circles ([`ExactError::TooManyCircles`]); no path,
+/// e.g. target enclosed by circles ([`ExactError::Unreachable`]).
 pub fn exact_shortest_path(
     start: Vec2,
     target: Vec2,
@@ -38,6 +45,12 @@ pub fn exact_shortest_path(
             "clearance must be finite and >= 0",
         ));
     }
+    if circles.len() > MAX_EXACT_CIRCLES {
+        return Err(ExactError::TooManyCircles {
+            got: circles.len(),
+            max: MAX_EXACT_CIRCLES,
+        });
+    }
     let inflated: Vec<Circle> = circles
         .iter()
         .map(|c| Circle::new(c.center, c.radius + clearance))
@@ -47,7 +60,9 @@ pub fn exact_shortest_path(
             return Err(ExactError::InvalidCircle { index });
         }
         for (which, p) in [("start", start), ("target", target)] {
-            if c.contains(p) {
+            // The graph's own test, with its touching tolerance (relative 1e-9): an endpoint
+            // on the boundary up to rounding is not inside.
+            if graph::strictly_inside(p, c) {
                 return Err(ExactError::EndpointInside { which, index });
             }
         }

@@ -30,12 +30,13 @@ fn on(c: &Circle, angle: f64) -> OnCircle {
     }
 }
 
-/// The two tangent points on `c` seen from `p` (coincident if `p` is on the circle), or `None`
-/// if `p` is strictly inside.
-pub(crate) fn point_tangents(p: Vec2, c: &Circle) -> Option<[OnCircle; 2]> {
+/// The two tangent points on `c` seen from `p` (coincident if `p` is on the circle, or inside
+/// it by at most `tol`: then both are `p`'s projection on the circle), or `None` if `p` is
+/// inside by more than `tol`.
+pub(crate) fn point_tangents(p: Vec2, c: &Circle, tol: f64) -> Option<[OnCircle; 2]> {
     let v = p - c.center;
     let d = v.length();
-    if d < c.radius {
+    if d < c.radius - tol {
         return None;
     }
     let phi = v.y.atan2(v.x);
@@ -76,11 +77,17 @@ mod tests {
     fn point_tangents_are_perpendicular_to_radius() {
         let c = circle(1.0, 2.0, 3.0);
         let p = Vec2::new(9.0, -1.0);
-        for t in point_tangents(p, &c).unwrap() {
+        for t in point_tangents(p, &c, 0.0).unwrap() {
             assert!(((t.pos - c.center).length() - 3.0).abs() < 1e-12);
             assert!((t.pos - c.center).dot(p - t.pos).abs() < 1e-9);
         }
-        assert!(point_tangents(Vec2::new(1.5, 2.0), &c).is_none());
+        assert!(point_tangents(Vec2::new(1.5, 2.0), &c, 0.0).is_none());
+        // Inside by less than the tolerance: both tangent points are the projection.
+        let q = Vec2::new(1.0, 2.0 + 3.0 - 1e-12);
+        let [a, b] = point_tangents(q, &c, 1e-9).unwrap();
+        assert!(a.pos.distance(Vec2::new(1.0, 5.0)) < 1e-12);
+        assert!(b.pos.distance(a.pos) < 1e-12);
+        assert!(point_tangents(q, &c, 0.0).is_none());
     }
 
     #[test]

@@ -48,16 +48,23 @@ pub enum Stage1Pace {
 /// default to a model parameter are `Option`s: `None` means "take it from the
 /// [`ModelParams`] of the run" (resolved at every decision, see
 /// [`resolved`](Self::resolved)).
+///
+/// Every numeric field has a documented range, checked by [`validate`](Self::validate) (and so
+/// by [`Unswdst1Policy::new`](crate::Unswdst1Policy::new)); with them, each plan's work and
+/// memory are bounded (see [`MAX_WORK`](Self::MAX_WORK)).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Unswdst1Config {
-    /// DE population size (30).
+    /// DE population size (30). Range `4..=10_000` ([`MAX_POPULATION`](Self::MAX_POPULATION));
+    /// see also [`MAX_WORK`](Self::MAX_WORK).
     pub population: usize,
-    /// DE generations (150).
+    /// DE generations (150). Range `1..=100_000` ([`MAX_GENERATIONS`](Self::MAX_GENERATIONS));
+    /// see also [`MAX_WORK`](Self::MAX_WORK).
     pub generations: usize,
-    /// Way-points `D` of every path (3).
+    /// Way-points `D` of every path (3). Range `1..=64` ([`MAX_WAYPOINTS`](Self::MAX_WAYPOINTS)).
     pub waypoints: usize,
-    /// Samples `P` along every spline (100).
+    /// Samples `P` along every spline (100). Range `2..=512` ([`MAX_SAMPLES`]); see also
+    /// [`MAX_WORK`](Self::MAX_WORK).
     pub samples: usize,
     /// The paths every plan's DE population starts from: `straight_and_bends` (default: the
     /// straight line and four bends of it, the rest uniform) or `uniform` (the paper). See
@@ -65,41 +72,45 @@ pub struct Unswdst1Config {
     pub initial_paths: InitialPaths,
     /// Stage 1: independent DE runs per plan, the best (feasibility order) followed (1: the
     /// paper's one run). More runs pick the shorter way round the flock more often where
-    /// obstacles ring it (README, "Stage-1 restarts").
+    /// obstacles ring it (README, "Stage-1 restarts"). Range `1..=64`
+    /// ([`MAX_STAGE1_RESTARTS`](Self::MAX_STAGE1_RESTARTS)); see also [`MAX_WORK`](Self::MAX_WORK).
     pub stage1_restarts: usize,
     /// Stage 1: the radius of every sheep's safety circle. `None`: the model's `r_s`
     /// (`sheep_dog_range`, 65), so a dog outside every circle disturbs no sheep. (The paper's
-    /// figure says 60.)
+    /// figure says 60.) Range `(0, 1e6]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub safety_radius: Option<f64>,
     /// Stage 1: extra distance between the driving point and the nearest safety circle (5). The
-    /// driving point is `R_flock + safety_radius + driving_margin` from the GCM.
+    /// driving point is `R_flock + safety_radius + driving_margin` from the GCM. Range `[0, 1e6]`.
     pub driving_margin: f64,
     /// Stage 1: when the driving point is outside the field or an obstacle, the ray from the
     /// goal through the GCM is turned by `±k·rotation_step_deg` (10°), `k = 1, 2, …`, …
+    /// Range `[0.1, 180]` ([`MIN_ROTATION_STEP_DEG`](Self::MIN_ROTATION_STEP_DEG)): at most
+    /// 1 800 turns either way.
     pub rotation_step_deg: f64,
-    /// … up to this many degrees either way (180: every direction is tried).
+    /// … up to this many degrees either way (180: every direction is tried). Range `[0, 180]`.
     pub max_rotation_deg: f64,
     /// Stage 1: obstacles are inflated by this clearance (and the driving point must be outside
     /// the inflated obstacles). `None`: the model's obstacle range plus one dog step
     /// (`obstacle_range + dog_step` = 6.5), so a dog on its path is not pushed off it by the
     /// obstacles' repulsion. A plan that is infeasible with the inflated obstacles is retried
-    /// once with the plain ones.
+    /// once with the plain ones. Range `[0, 1e6]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub obstacle_clearance: Option<f64>,
     /// Stage 1: the dog has arrived when it is this close to the path's end. `None`: `2·δ_s`.
+    /// Range `(0, 1e6]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub arrival_tolerance: Option<f64>,
     /// Stage 1: replan when some sheep comes closer than `safety_radius − path_slack` to a
     /// sample of the path still ahead (1). A slack > 0 stops every grazing step against a path
-    /// that hugs a circle from forcing a new plan.
+    /// that hugs a circle from forcing a new plan. Range `[0, 1e6]`.
     pub path_slack: f64,
     /// Stage 1: replan when the dog is farther than this from the path's sample nearest to it.
-    /// `None`: `4·δ_s`.
+    /// `None`: `4·δ_s`. Range `(0, 1e6]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub off_path_distance: Option<f64>,
     /// Stage 1: at least this many steps between two plans (5); also the retry interval of the
-    /// UNSWDST fallback.
+    /// UNSWDST fallback. Range `1..=1_000_000` ([`MAX_INTERVAL`](Self::MAX_INTERVAL)).
     pub stage1_replan_interval: u64,
     /// Stage 1: the DE's search box is the policy's field grown by this margin on every side
     /// (and by whatever it takes to contain the dog and the driving point). `None`: in an
@@ -108,6 +119,7 @@ pub struct Unswdst1Config {
     /// the field, so it lies within the field grown by that much, and a box that cuts it off
     /// forces a detour the dog (free to walk there) does not need; in a paddock, 0 (the dog
     /// cannot leave it). `Some(0.0)`: the field itself (the behaviour before this setting).
+    /// Range `[0, 1e6]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stage1_search_margin: Option<f64>,
     /// Stage 1: wait until the flock is gathered (every sheep within `f(N)` of the GCM) before
@@ -116,7 +128,8 @@ pub struct Unswdst1Config {
     pub stage1_after_collecting: bool,
     /// Stage 1: also end stage 1 once the dog is behind the flock, i.e. the angle at the GCM
     /// between the dog and the ray from the goal through the GCM is at most this (degrees).
-    /// `None` (default): stage 1 ends at the driving point only, as in the paper.
+    /// `None` (default): stage 1 ends at the driving point only, as in the paper. Range
+    /// `[0, 180]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stage1_exit_angle_deg: Option<f64>,
     /// Stage 1: how fast the dog moves along its planned path (see [`Stage1Pace`]).
@@ -127,16 +140,17 @@ pub struct Unswdst1Config {
     /// Stage 2: added to the flock radius. `None`: the model's obstacle range (5): sheep are
     /// repelled by an obstacle within that distance of its boundary, so a flock squeezed into
     /// a gap narrower than its width plus twice that range is pinned there (and the stop rule
-    /// then holds the dog for good).
+    /// then holds the dog for good). Range `[0, 1e6]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub flock_radius_pad: Option<f64>,
     /// Stage 2: the sub-goal is this far beyond `r_a·√N` (the driving distance) ahead of the
-    /// path's sample nearest to the GCM (5).
+    /// path's sample nearest to the GCM (5). Range `[0, 1e6]`.
     pub lookahead_extra: f64,
     /// Stage 2: replan when the GCM is farther than `max(R_flock, stray_min)` from the path's
-    /// sample nearest to it (10).
+    /// sample nearest to it (10). Range `[0, 1e6]`.
     pub stray_min: f64,
-    /// Stage 2: at least this many steps between two plans (20).
+    /// Stage 2: at least this many steps between two plans (20). Range `1..=1_000_000`
+    /// ([`MAX_INTERVAL`](Self::MAX_INTERVAL)).
     pub stage2_replan_interval: u64,
     /// Stage 2: when the dog's driving or collecting point is more than 90° round the flock
     /// from the dog (seen from the GCM), the dog walks round the flock, on a circle of radius
@@ -145,13 +159,13 @@ pub struct Unswdst1Config {
     pub stage2_go_around: bool,
     /// Stage 2: replan (at the replan interval) when the wanted flock radius has shrunk below
     /// this fraction of the radius the path was planned with (0.75): a flock that drew together
-    /// while driven may fit through gaps its first plan went round. `0` = never.
+    /// while driven may fit through gaps its first plan went round. `0` = never. Range `[0, 1)`.
     pub stage2_shrink_replan: f64,
     /// Stage 2: a sheep is collected only when it is farther than this many `f(N)` from the
     /// GCM (1: UNSWDST's own rule). The paper's framework drives along the sub-goals ("drive
     /// the flock to p_i with fixed speed"); a larger factor keeps the dog driving while a
     /// cohesive flock breathes around `f(N)` (measured on the authors' model, whose `f(N)` is
-    /// about the flock's own size; see the README, "Stage-2 collecting").
+    /// about the flock's own size; see the README, "Stage-2 collecting"). Range `[1, 1e6]`.
     pub stage2_collect_factor: f64,
 }
 
@@ -240,31 +254,111 @@ impl Unswdst1Config {
         }
     }
 
-    /// Checks every setting: the DE budget as `shepherd-de` accepts it, `D ≥ 1`,
-    /// `P` in `2..=MAX_SAMPLES`, radii and distances finite (positive where zero is
-    /// meaningless), the rotation step in `(0, 180]`, intervals ≥ 1.
+    /// Largest [`population`](Self::population).
+    pub const MAX_POPULATION: usize = 10_000;
+    /// Largest [`generations`](Self::generations).
+    pub const MAX_GENERATIONS: usize = 100_000;
+    /// Largest [`waypoints`](Self::waypoints) (`D`; the decision vector has `2·D` entries).
+    pub const MAX_WAYPOINTS: usize = 64;
+    /// Largest [`stage1_restarts`](Self::stage1_restarts).
+    pub const MAX_STAGE1_RESTARTS: usize = 64;
+    /// Largest `stage1_restarts × population × generations × samples`: the sampled points a
+    /// stage-1 plan's DE runs evaluate at most (a stage-2 plan, one run, evaluates
+    /// `population × generations × samples`). 5 · 10⁷ is 111 × the paper's budget (30 · 150 ·
+    /// 100 = 4.5 · 10⁵, ≈ 3–4 ms per plan on the benchmark scenes): measured (2 loaded cores,
+    /// `examples/worst_case.rs` at 10⁸, halved) ≈ 0.9 s per DE run on the stage-1 benchmark
+    /// scene (80 sheep), ≈ 0.75 s on stage 2's, ≈ 3.5 s among [`MAX_CIRCLES`](crate::MAX_CIRCLES)
+    /// obstacles (the plain-obstacle retry of stage 1 can double a stage-1 plan); memory is a
+    /// few `population × 2·waypoints` arrays (≤ 41 MB at the largest population and `D`).
+    pub const MAX_WORK: u128 = 50_000_000;
+    /// Smallest [`rotation_step_deg`](Self::rotation_step_deg): at most 1 800 turns either way.
+    pub const MIN_ROTATION_STEP_DEG: f64 = 0.1;
+    /// Largest radius, distance, margin or factor (every `f64` setting but the angles and
+    /// `stage2_shrink_replan`).
+    pub const MAX_LENGTH: f64 = 1e6;
+    /// Largest replan interval (steps).
+    pub const MAX_INTERVAL: u64 = 1_000_000;
+
+    /// Checks every setting against its documented range: `population` in `4..=10_000`,
+    /// `generations` in `1..=100_000`, `waypoints` in `1..=64`, `samples` in
+    /// `2..=MAX_SAMPLES`, `stage1_restarts` in `1..=64` and their product within
+    /// [`MAX_WORK`](Self::MAX_WORK); radii and distances finite, in `(0, 1e6]` or `[0, 1e6]`
+    /// (positive where zero is meaningless); the rotation step in `[0.1, 180]`, the other
+    /// angles in `[0, 180]`; intervals in `1..=1_000_000`; `stage2_shrink_replan` in `[0, 1)`,
+    /// `stage2_collect_factor` in `[1, 1e6]`. Any accepted config keeps each plan's work and
+    /// memory bounded (see [`MAX_WORK`](Self::MAX_WORK)).
     ///
     /// # Errors
-    /// [`PolicyError::InvalidSetting`] naming the first bad field.
+    /// [`PolicyError::InvalidSetting`] naming the first bad field, its reason stating the
+    /// allowed range.
     pub fn validate(&self) -> Result<(), PolicyError> {
+        let counts = [
+            ("population", self.population, 4, Self::MAX_POPULATION),
+            ("generations", self.generations, 1, Self::MAX_GENERATIONS),
+            ("waypoints", self.waypoints, 1, Self::MAX_WAYPOINTS),
+            ("samples", self.samples, 2, MAX_SAMPLES),
+            (
+                "stage1_restarts",
+                self.stage1_restarts,
+                1,
+                Self::MAX_STAGE1_RESTARTS,
+            ),
+        ];
+        for (field, v, lo, hi) in counts {
+            if !(lo..=hi).contains(&v) {
+                return Err(invalid(field, &format!("must be in {lo}..={hi}")));
+            }
+        }
+        // Each factor is now at most 10⁵: the product fits a u128.
+        let work = [
+            self.stage1_restarts,
+            self.population,
+            self.generations,
+            self.samples,
+        ]
+        .iter()
+        .map(|&n| n as u128)
+        .product::<u128>();
+        if work > Self::MAX_WORK {
+            // Name the factor furthest above its default.
+            let d = Self::default();
+            let ratio = |v: usize, d: usize| v as f64 / d as f64;
+            let field = [
+                (
+                    "stage1_restarts",
+                    ratio(self.stage1_restarts, d.stage1_restarts),
+                ),
+                ("population", ratio(self.population, d.population)),
+                ("generations", ratio(self.generations, d.generations)),
+                ("samples", ratio(self.samples, d.samples)),
+            ]
+            .into_iter()
+            .fold(("generations", f64::NEG_INFINITY), |a, b| {
+                if b.1 > a.1 {
+                    b
+                } else {
+                    a
+                }
+            })
+            .0;
+            return Err(invalid(
+                field,
+                &format!(
+                    "stage1_restarts × population × generations × samples = {work} must be \
+                     at most {} (lower any of them)",
+                    Self::MAX_WORK
+                ),
+            ));
+        }
         shepherd_de::De::builder()
             .population(self.population)
             .max_generations(self.generations)
             .build()
             .map_err(|e| PolicyError::InvalidSetting {
-                field: if self.generations == 0 {
-                    "generations"
-                } else {
-                    "population"
-                },
+                field: "population",
                 reason: e.to_string(),
             })?;
-        if self.waypoints == 0 {
-            return Err(invalid("waypoints", "at least one way-point is needed"));
-        }
-        if !(2..=MAX_SAMPLES).contains(&self.samples) {
-            return Err(invalid("samples", &format!("must be in 2..={MAX_SAMPLES}")));
-        }
+        let max = Self::MAX_LENGTH;
         let positive = [
             ("safety_radius", self.safety_radius),
             ("arrival_tolerance", self.arrival_tolerance),
@@ -272,8 +366,8 @@ impl Unswdst1Config {
         ];
         for (field, v) in positive {
             if let Some(v) = v {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(invalid(field, "must be finite and positive"));
+                if !(v > 0.0 && v <= max) {
+                    return Err(invalid(field, "must be in (0, 1e6]"));
                 }
             }
         }
@@ -288,15 +382,15 @@ impl Unswdst1Config {
         ];
         for (field, v) in non_negative {
             if let Some(v) = v {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(invalid(field, "must be finite and >= 0"));
+                if !(0.0..=max).contains(&v) {
+                    return Err(invalid(field, "must be in [0, 1e6]"));
                 }
             }
         }
-        if !(self.rotation_step_deg > 0.0 && self.rotation_step_deg <= 180.0) {
-            return Err(invalid("rotation_step_deg", "must be in (0, 180]"));
+        if !(Self::MIN_ROTATION_STEP_DEG..=180.0).contains(&self.rotation_step_deg) {
+            return Err(invalid("rotation_step_deg", "must be in [0.1, 180]"));
         }
-        if !(self.max_rotation_deg >= 0.0 && self.max_rotation_deg <= 180.0) {
+        if !(0.0..=180.0).contains(&self.max_rotation_deg) {
             return Err(invalid("max_rotation_deg", "must be in [0, 180]"));
         }
         if let Some(a) = self.stage1_exit_angle_deg {
@@ -304,23 +398,20 @@ impl Unswdst1Config {
                 return Err(invalid("stage1_exit_angle_deg", "must be in [0, 180]"));
             }
         }
-        if self.stage1_restarts == 0 {
-            return Err(invalid("stage1_restarts", "must be at least 1"));
-        }
-        if self.stage1_replan_interval == 0 {
-            return Err(invalid("stage1_replan_interval", "must be at least 1"));
+        let intervals = [
+            ("stage1_replan_interval", self.stage1_replan_interval),
+            ("stage2_replan_interval", self.stage2_replan_interval),
+        ];
+        for (field, v) in intervals {
+            if !(1..=Self::MAX_INTERVAL).contains(&v) {
+                return Err(invalid(field, "must be in 1..=1000000"));
+            }
         }
         if !(0.0..1.0).contains(&self.stage2_shrink_replan) {
             return Err(invalid("stage2_shrink_replan", "must be in [0, 1)"));
         }
-        if !(self.stage2_collect_factor.is_finite() && self.stage2_collect_factor >= 1.0) {
-            return Err(invalid(
-                "stage2_collect_factor",
-                "must be finite and at least 1",
-            ));
-        }
-        if self.stage2_replan_interval == 0 {
-            return Err(invalid("stage2_replan_interval", "must be at least 1"));
+        if !(1.0..=max).contains(&self.stage2_collect_factor) {
+            return Err(invalid("stage2_collect_factor", "must be in [1, 1e6]"));
         }
         Ok(())
     }

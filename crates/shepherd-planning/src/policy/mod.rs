@@ -306,6 +306,34 @@ fn clearance(p: Vec2, obstacles: &[Circle]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// `r`, lowered if need be so that no obstacle's stage-2 violation disc contains any of
+/// `points`: the stage-2 problem counts `p` as violating obstacle `o` iff
+/// `|p − c|² < (r_o + r)²` (the same operations here), and a radius capped at the clearance
+/// `|p − c| − r_o` can put `p` inside by rounding. `r` is returned unchanged unless it would;
+/// otherwise it is lowered by `1e-12·max(1, r)`, doubled until the points clear (0 if
+/// they never do: a point inside an obstacle).
+fn clear_of(r: f64, points: &[Vec2], obstacles: &[Circle]) -> f64 {
+    let violates = |r: f64| {
+        obstacles.iter().filter(|o| o.radius > 0.0).any(|o| {
+            let reach = o.radius + r;
+            let reach2 = reach * reach;
+            points.iter().any(|p| p.distance_squared(o.center) < reach2)
+        })
+    };
+    if !violates(r) {
+        return r;
+    }
+    let mut delta = 1e-12 * r.max(1.0);
+    while delta < r {
+        let lower = r - delta;
+        if !violates(lower) {
+            return lower;
+        }
+        delta *= 2.0;
+    }
+    0.0
+}
+
 impl Unswdst1Policy {
     /// A policy with `config`, planning inside `field` (the DE's search box for every way-point,
     /// and where the driving point must lie; a plan's box is grown to contain its start and
@@ -373,18 +401,22 @@ impl Unswdst1Policy {
     /// (no cap if `cap_flock_radius` is off). Planned: the wanted radius capped by the clearance
     /// of the GCM and of the goal from the obstacles (≥ 0), so that both ends of the stage-2
     /// problem are feasible (for an infeasible start the DE's feasibility rules would compare
-    /// violations only and ignore the length).
+    /// violations only and ignore the length); where rounding would still leave an end inside
+    /// an obstacle's violation disc, lowered by a few ulps until it is not (unchanged
+    /// otherwise). An end inside an obstacle (clearance ≤ 0) stays infeasible.
     pub fn stage2_flock_radii(&self, w: &WorldView<'_>) -> (f64, f64) {
         let mut r = flock_spread(w.sheep, w.gcm);
         if self.config.cap_flock_radius {
             r = r.min(w.herd_radius());
         }
         r += self.config.resolved(w.params).flock_radius_pad;
+        let goal = w.goal.region.center;
         let planned = r
             .min(clearance(w.gcm, w.obstacles))
-            .min(clearance(w.goal.region.center, w.obstacles))
+            .min(clearance(goal, w.obstacles))
             .max(0.0);
-        (r, planned)
+        // The capped radius, lowered (only) where rounding would leave an end infeasible.
+        (r, clear_of(planned, &[w.gcm, goal], w.obstacles))
     }
 
     /// Stage 1 for this step: `Some(command)`, or `None` when stage 2 is to start.
