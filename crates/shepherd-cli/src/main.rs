@@ -2,20 +2,26 @@
 //!
 //! A thin layer over `shepherd-experiments`: argument parsing, progress bars, file writing and
 //! one-line error messages.
+//!
+//! Exit codes: `0` success; `1` an error (bad input, a file that cannot be written; one line on
+//! stderr naming the file, line and field where there is one); `2` a usage error (clap); `3` a
+//! `run` that ended without success (its files are written). A closed stdout (`shepherd … |
+//! head`) ends the command quietly with `0`; any other write error on stdout is an error.
+//! Every command that writes a set of files writes `manifest.json` last (see
+//! `shepherd_experiments::write_manifest`); a directory without one holds an incomplete set.
 
 use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use shepherd_experiments::builtin::PaperModel;
 use shepherd_experiments::{
-    plan_initial, planner_quality, prepare_output_dir, report_markdown, run_seed, run_tables,
-    run_with_seed, table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan,
-    table2_plan, table2_plan_for, trajectory_csv, trajectory_svg, write_atomic, write_figures,
-    Scenario, TablePlan, Timings,
+    begin_set, plan_initial, planner_quality, report_markdown, run_seed, run_tables, run_with_seed,
+    table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan, table2_plan,
+    table2_plan_for, trajectory_svg, write_atomic, write_figures, write_manifest, AtomicFile,
+    CsvTrajectoryWriter, Scenario, TablePlan, MAX_RUNS,
 };
-use shepherd_flock::Trajectory;
 use shepherd_planning::PlanStage;
-use std::io::IsTerminal as _;
+use std::io::{IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -42,6 +48,13 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out/run")]
         out: PathBuf,
+        /// Which frames `trajectory.csv` gets: `every=K` (every K-th step and the last;
+        /// default `every=1`) or `none` (the header only).
+        #[arg(long, default_value = "every=1", value_parser = parse_record)]
+        record: Record,
+        /// The same as `--record none`.
+        #[arg(long)]
+        no_trajectory: bool,
     },
     /// Check a scenario file and explain what is wrong with it.
     Validate {
@@ -80,6 +93,63 @@ enum Command {
     },
 }
 
+/// `--record`: every K-th frame, or none.
+#[derive(Clone, Copy, Debug)]
+enum Record {
+    Every(u64),
+    None,
+}
+
+fn parse_record(s: &str) -> std::result::Result<Record, String> {
+    if s == "none" {
+        return Ok(Record::None);
+    }
+    match s.strip_prefix("every=").map(str::parse::<u64>) {
+        Some(Ok(k)) if k >= 1 => Ok(Record::Every(k)),
+        _ => Err(format!(
+            "expected every=K with K ≥ 1 (e.g. every=10) or none, got {s:?}"
+        )),
+    }
+}
+
+/// Exit code of a `run` that ended without success.
+const EXIT_NO_SUCCESS: u8 = 3;
+
+/// stdout was closed by its reader: end quietly.
+#[derive(Debug)]
+struct ClosedPipe;
+
+impl std::fmt::Display for ClosedPipe {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("stdout was closed")
+    }
+}
+
+impl std::error::Error for ClosedPipe {}
+
+/// A `run` whose run ended without success (its files are written).
+#[derive(Debug)]
+struct NoSuccess;
+
+impl std::fmt::Display for NoSuccess {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("the run ended without success")
+    }
+}
+
+impl std::error::Error for NoSuccess {}
+
+/// Prints `text` and a newline on stdout; a closed pipe is [`ClosedPipe`], any other failure
+/// (e.g. a full disk) an error.
+fn say(text: impl std::fmt::Display) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(ClosedPipe.into()),
+        Err(e) => Err(anyhow::Error::new(e).context("cannot write to stdout")),
+    }
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum TableArg {
     /// Table 1: Strömbom vs UNSWDST, no obstacles.
@@ -92,6 +162,8 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     match dispatch(cli) {
         Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) if e.is::<ClosedPipe>() => std::process::ExitCode::SUCCESS,
+        Err(e) if e.is::<NoSuccess>() => std::process::ExitCode::from(EXIT_NO_SUCCESS),
         Err(e) => {
             // One line: the outermost context and its causes, joined.
             let mut msg = e.to_string();
@@ -102,7 +174,8 @@ fn main() -> std::process::ExitCode {
                     msg.push_str(&c);
                 }
             }
-            eprintln!("error: {}", msg.replace('\n', " "));
+            // stderr may be closed or full too: then there is nobody to tell.
+            let _ = writeln!(std::io::stderr(), "error: {}", msg.replace('\n', " "));
             std::process::ExitCode::FAILURE
         }
     }
@@ -110,7 +183,18 @@ fn main() -> std::process::ExitCode {
 
 fn dispatch(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Run { config, seed, out } => cmd_run(&config, seed, &out),
+        Command::Run {
+            config,
+            seed,
+            out,
+            record,
+            no_trajectory,
+        } => cmd_run(
+            &config,
+            seed,
+            if no_trajectory { Record::None } else { record },
+            &out,
+        ),
         Command::Validate { config } => cmd_validate(&config),
         Command::Plan {
             config,
@@ -135,9 +219,14 @@ fn write(path: &Path, contents: impl AsRef<[u8]>) -> Result<()> {
     Ok(write_atomic(path, contents.as_ref())?)
 }
 
+/// The command line, for the manifest.
+fn command_line() -> Vec<String> {
+    std::env::args().collect()
+}
+
 fn cmd_validate(config: &Path) -> Result<()> {
     let s = load(config)?;
-    println!(
+    say(format_args!(
         "ok: {} — {} policy, N = {}, {} obstacle(s), {} field {}×{}, goal ({}, {}) r = {} ({}), step cap {}, {} run(s), seed {}",
         config.display(),
         s.policy,
@@ -156,8 +245,7 @@ fn cmd_validate(config: &Path) -> Result<()> {
         s.step_cap(),
         s.runs,
         s.seed
-    );
-    Ok(())
+    ))
 }
 
 fn criterion_name(s: &Scenario) -> &'static str {
@@ -167,15 +255,32 @@ fn criterion_name(s: &Scenario) -> &'static str {
     }
 }
 
-fn cmd_run(config: &Path, seed: Option<u64>, out: &Path) -> Result<()> {
+fn cmd_run(config: &Path, seed: Option<u64>, record: Record, out: &Path) -> Result<()> {
     let scenario = load(config)?;
-    prepare_output_dir(out)?;
+    begin_set(out)?;
     let seed = seed.unwrap_or_else(|| run_seed(scenario.seed, 0));
-    let mut trajectory = Trajectory::default();
+    // The trajectory is streamed to disk as the run goes (memory flat in the number of steps);
+    // the figure is drawn from a thinned copy.
+    let mut csv_file = AtomicFile::create(&out.join("trajectory.csv"))?;
+    let (every, rows) = match record {
+        Record::Every(k) => (k, true),
+        Record::None => (1, false),
+    };
+    let mut writer = CsvTrajectoryWriter::new(csv_file.writer(), every, rows);
     let t = Instant::now();
-    let result = run_with_seed(&scenario, 0, seed, &mut trajectory)?;
+    let result = run_with_seed(&scenario, 0, seed, &mut writer)?;
     let elapsed = t.elapsed().as_secs_f64();
+    let (_, thinned) = writer
+        .finish()
+        .with_context(|| format!("cannot write {}", out.join("trajectory.csv").display()))?;
     let o = &result.outcome;
+    if let Some(d) = o.diverged {
+        bail!(
+            "{}: the run stopped: {d} (the trajectory is not written)",
+            config.display()
+        );
+    }
+    csv_file.commit()?;
     let summary = serde_json::json!({
         "scenario": scenario.name,
         "config": config.display().to_string(),
@@ -192,13 +297,11 @@ fn cmd_run(config: &Path, seed: Option<u64>, out: &Path) -> Result<()> {
         "final_gcm_to_goal": o.final_gcm_to_goal,
         "sheep_in_goal": o.sheep_in_goal,
         "modes": o.modes,
-        "elapsed_s": elapsed,
     });
     write(
         &out.join("summary.json"),
         serde_json::to_string_pretty(&summary)? + "\n",
     )?;
-    write(&out.join("trajectory.csv"), trajectory_csv(&trajectory))?;
     let title = format!(
         "{} — {} N = {}, seed {seed}: {} in {} steps",
         scenario.name,
@@ -209,10 +312,18 @@ fn cmd_run(config: &Path, seed: Option<u64>, out: &Path) -> Result<()> {
     );
     write(
         &out.join("field.svg"),
-        trajectory_svg(&scenario, &trajectory, &title),
+        trajectory_svg(&scenario, &thinned, &title),
     )?;
-    println!(
-        "{} ({}, N = {}, seed {seed}): {} in {} steps (cap {}, {} criterion; {}/{} sheep in goal, final spread {:.1}); wrote {}/{{summary.json,trajectory.csv,field.svg}}",
+    let files = ["summary.json", "trajectory.csv", "field.svg"].map(String::from);
+    write_manifest(
+        out,
+        &command_line(),
+        Some(seed),
+        &[("run", elapsed)],
+        &files,
+    )?;
+    say(format_args!(
+        "{} ({}, N = {}, seed {seed}): {} in {} steps (cap {}, {} criterion; {}/{} sheep in goal, final spread {:.1}); wrote {}/{{summary.json,trajectory.csv,field.svg,manifest.json}}",
         scenario.name,
         scenario.policy,
         scenario.flock.n,
@@ -224,13 +335,17 @@ fn cmd_run(config: &Path, seed: Option<u64>, out: &Path) -> Result<()> {
         scenario.flock.n,
         o.final_spread,
         out.display()
-    );
-    Ok(())
+    ))?;
+    if o.success {
+        Ok(())
+    } else {
+        Err(NoSuccess.into())
+    }
 }
 
 fn cmd_plan(config: &Path, stage: u8, seed: Option<u64>, out: &Path) -> Result<()> {
     let scenario = load(config)?;
-    prepare_output_dir(out)?;
+    begin_set(out)?;
     let seed = seed.unwrap_or_else(|| run_seed(scenario.seed, 0));
     let which = if stage == 1 {
         PlanStage::Stage1
@@ -253,8 +368,16 @@ fn cmd_plan(config: &Path, stage: u8, seed: Option<u64>, out: &Path) -> Result<(
         "{}: stage {stage}, seed {seed}: DE {:.1} (violation {:.3}), {exact}",
         scenario.name, r.length, r.violation
     );
-    write(&out.join("plan.svg"), plan.to_svg(&scenario, &title))?;
-    println!(
+    let file = format!("plan-stage{stage}.svg");
+    write(&out.join(&file), plan.to_svg(&scenario, &title))?;
+    write_manifest(
+        out,
+        &command_line(),
+        Some(seed),
+        &[("plan", elapsed)],
+        std::slice::from_ref(&file),
+    )?;
+    say(format_args!(
         "{} stage {stage} (seed {seed}): from ({:.1}, {:.1}) to ({:.1}, {:.1}); DE length {:.3}, violation {:.3} ({}), {exact}; {} evaluations in {:.2} s; wrote {}",
         scenario.name,
         plan.start.x,
@@ -266,9 +389,8 @@ fn cmd_plan(config: &Path, stage: u8, seed: Option<u64>, out: &Path) -> Result<(
         if r.is_feasible() { "feasible" } else { "infeasible" },
         r.evaluations,
         elapsed,
-        out.join("plan.svg").display()
-    );
-    Ok(())
+        out.join(&file).display()
+    ))
 }
 
 fn progress_bar(total: usize) -> ProgressBar {
@@ -298,7 +420,10 @@ fn cmd_reproduce(
     if runs == Some(0) {
         bail!("--runs must be at least 1");
     }
-    prepare_output_dir(out)?;
+    if let Some(r) = runs.filter(|&r| r > MAX_RUNS) {
+        bail!("--runs must be at most {MAX_RUNS}, got {r}");
+    }
+    begin_set(out)?;
     let plans: Vec<TablePlan> = match table {
         Some(TableArg::Table1) => vec![
             table1_plan(runs)?,
@@ -325,13 +450,16 @@ fn cmd_reproduce(
     let total: usize = plans.iter().map(TablePlan::total_runs).sum();
     let bar = progress_bar(total);
     let start = Instant::now();
-    let tables = run_tables(plans, &|| bar.inc(1)).context("running the tables")?;
-    bar.finish_and_clear();
-    let runs_s = start.elapsed().as_secs_f64();
-    let threads = rayon::current_num_threads();
-    let mut written = Vec::new();
-    for table in &tables {
-        println!("{}", table.to_text());
+    let mut tables = Vec::new();
+    let mut written: Vec<String> = Vec::new();
+    let mut timings: Vec<(String, f64)> = Vec::new();
+    // Table by table, each written as soon as it is done: a reproduction killed late keeps the
+    // tables it finished (without a manifest, the set is marked incomplete).
+    for plan in plans {
+        let id = plan.id().to_string();
+        let table = run_tables(vec![plan], &|| bar.inc(1))
+            .with_context(|| format!("running {id}"))?
+            .remove(0);
         for (file, contents) in [
             (format!("{}.md", table.id), table.to_markdown()),
             (format!("{}.json", table.id), table.to_json() + "\n"),
@@ -340,8 +468,16 @@ fn cmd_reproduce(
             write(&out.join(&file), contents)?;
             written.push(file);
         }
+        timings.push((id, table.elapsed_s));
+        bar.suspend(|| say(table.to_text()))?;
+        tables.push(table);
     }
-    println!("{total} runs in {runs_s:.1} s on {threads} threads");
+    bar.finish_and_clear();
+    let runs_s = start.elapsed().as_secs_f64();
+    let threads = rayon::current_num_threads();
+    say(format_args!(
+        "{total} runs in {runs_s:.1} s on {threads} threads"
+    ))?;
     let mut quality = Vec::new();
     if matches!(table, Some(TableArg::Table2) | None) {
         for (stage, file) in [
@@ -351,9 +487,11 @@ fn cmd_reproduce(
             let t = Instant::now();
             let q = planner_quality(stage, QUALITY_SEEDS)
                 .with_context(|| format!("{} table", file.trim_end_matches(".md")))?;
-            println!("{}({:.1} s)\n", q.to_text(), t.elapsed().as_secs_f64());
+            let took = t.elapsed().as_secs_f64();
             write(&out.join(file), q.to_markdown())?;
             written.push(file.into());
+            timings.push((file.trim_end_matches(".md").into(), took));
+            say(format_args!("{}({took:.1} s)\n", q.to_text()))?;
             quality.push(q);
         }
     }
@@ -361,25 +499,22 @@ fn cmd_reproduce(
         let t = Instant::now();
         let figures = write_figures(out, &tables)?;
         let figures_s = t.elapsed().as_secs_f64();
-        let timings = Timings {
-            runs_s,
-            figures_s,
-            runs: total,
-            threads,
-        };
         write(
             &out.join("report.md"),
-            report_markdown(&tables, &quality, &figures, &timings),
+            report_markdown(&tables, &quality, &figures),
         )?;
         written.push("report.md".into());
         written.extend(figures.iter().map(|f| f.file.clone()));
-        println!("figures in {figures_s:.1} s");
+        timings.push(("figures".into(), figures_s));
+        say(format_args!("figures in {figures_s:.1} s"))?;
     }
-    println!(
-        "took {:.1} s; wrote in {}: {}",
-        start.elapsed().as_secs_f64(),
+    let total_s = start.elapsed().as_secs_f64();
+    timings.push(("total".into(), total_s));
+    let timings: Vec<(&str, f64)> = timings.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+    write_manifest(out, &command_line(), None, &timings, &written)?;
+    say(format_args!(
+        "took {total_s:.1} s; wrote in {}: {}, manifest.json",
         out.display(),
         written.join(", ")
-    );
-    Ok(())
+    ))
 }

@@ -215,7 +215,8 @@ fn plan_prints_the_comparison_and_writes_an_svg() {
             stdout.contains("exact optimum") && stdout.contains("ratio"),
             "{stdout}"
         );
-        let svg = std::fs::read_to_string(dir.join("plan.svg")).unwrap();
+        // One file per stage: stage 2 does not overwrite stage 1's.
+        let svg = std::fs::read_to_string(dir.join(format!("plan-stage{stage}.svg"))).unwrap();
         assert_eq!(
             svg.matches("<polyline").count(),
             3,

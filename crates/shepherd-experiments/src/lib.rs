@@ -22,16 +22,20 @@ mod report;
 mod runner;
 mod scenario;
 pub mod stats;
+mod stream;
 mod tables;
 pub mod which_model;
 
 pub use figures::{scenario_svg, trajectory_csv, trajectory_svg, view_box};
-pub use output::{prepare_output_dir, write_atomic, OutputError};
+pub use output::{
+    begin_set, prepare_output_dir, write_atomic, write_manifest, AtomicFile, ManifestFile,
+    OutputError, MANIFEST,
+};
 pub use planning::{
     plan_initial, planner_quality, stage2_quality, InitialPlan, PlannerQuality, QualityEntry,
     QualityRow,
 };
-pub use report::{animation, report_markdown, table_chart, write_figures, Figure, Timings};
+pub use report::{animation, report_markdown, table_chart, write_figures, Figure};
 pub use runner::{
     initial_setup, make_policy, run_all, run_one, run_recorded, run_scenario, run_seed,
     run_with_seed, BoxedPolicy, RunError, RunResult, RunSet,
@@ -42,6 +46,7 @@ pub use scenario::{
     MAX_STEPS,
 };
 pub use stats::StepStats;
+pub use stream::{CsvTrajectoryWriter, THINNED_FRAMES, THINNED_POINTS};
 pub use tables::{
     run_tables, table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan,
     table2_plan, table2_plan_for, ExperimentError, ReproTable, TableCell, TablePlan, TableRow,

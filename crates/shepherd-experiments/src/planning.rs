@@ -141,10 +141,12 @@ pub fn plan_initial(
             policy.decide(&view, 0, &mut rng);
             let Some(plan) = policy.last_stage1_plan() else {
                 let st = policy.stats();
+                // (`run` accepts such a scenario: UNSWDST1 then acts as UNSWDST until stage 1
+                // can be planned; `plan` has nothing to show.)
                 let why = if st.dog_in_safety_circle > 0 {
-                    "the dog starts inside a sheep's safety circle"
+                    "the dog starts inside a sheep's safety circle (move dog.start farther from flock.spawn_min..spawn_max than planner.safety_radius, or plan stage 2 with --stage 2)"
                 } else if st.no_driving_point > 0 {
-                    "no driving point fits in the field"
+                    "no driving point fits in the field (enlarge the field, or lower planner.driving_margin or planner.safety_radius)"
                 } else {
                     "the policy made no plan"
                 };

@@ -36,6 +36,8 @@ pub enum ExperimentError {
 pub struct TableCell {
     /// The policy.
     pub policy: PolicyKind,
+    /// The scenario the cell ran (its name).
+    pub scenario: String,
     /// Our statistics.
     pub ours: StepStats,
     /// The paper's best / mean / std.
@@ -52,8 +54,6 @@ pub struct TableCell {
 pub struct TableRow {
     /// The row's labels, one per label column (e.g. `["6 (small)", "20"]`).
     pub labels: Vec<String>,
-    /// The scenario the row ran (its name).
-    pub scenario: String,
     /// Number of sheep.
     pub n: usize,
     /// One cell per policy, in the table's column order.
@@ -75,7 +75,9 @@ pub struct ReproTable {
     pub rows: Vec<TableRow>,
     /// Decisions that matter for reading the table (criterion, cap, spawn, ...).
     pub notes: Vec<String>,
-    /// Wall-clock seconds spent running it (shared with the other table when run together).
+    /// Wall-clock seconds spent running its runs. Not serialised: timings go to the set's
+    /// manifest, so two identical reproductions write identical result files.
+    #[serde(skip)]
     pub elapsed_s: f64,
 }
 
@@ -124,13 +126,12 @@ impl TablePlan {
         for row in self.rows {
             let mut cells = Vec::new();
             let mut n = 0;
-            let mut scenario = String::new();
             for (sc, paper) in row.scenarios.iter().zip(row.paper) {
                 let Some(runs) = sets.next() else { break };
                 n = sc.flock.n;
-                scenario = sc.name.clone();
                 cells.push(TableCell {
                     policy: sc.policy,
+                    scenario: sc.name.clone(),
                     ours: runs.stats,
                     paper,
                     paper_success: row.paper_success,
@@ -139,7 +140,6 @@ impl TablePlan {
             }
             table.rows.push(TableRow {
                 labels: row.labels,
-                scenario,
                 n,
                 cells,
             });

@@ -355,7 +355,12 @@ impl Unswdst1Config {
             .max_generations(self.generations)
             .build()
             .map_err(|e| PolicyError::InvalidSetting {
-                field: "population",
+                // The DE's names for the two settings it is given here.
+                field: if e.field() == "max_generations" {
+                    "generations"
+                } else {
+                    "population"
+                },
                 reason: e.to_string(),
             })?;
         let max = Self::MAX_LENGTH;
