@@ -365,8 +365,10 @@ fn cmd_plan(config: &Path, stage: u8, seed: Option<u64>, out: &Path) -> Result<(
         Err(e) => format!("no exact optimum ({e})"),
     };
     let title = format!(
-        "{}: stage {stage}, seed {seed}: DE {:.1} (violation {:.3}), {exact}",
-        scenario.name, r.length, r.violation
+        "{}: stage {stage}, seed {seed}: DE {:.1} (violation {}), {exact}",
+        scenario.name,
+        r.length,
+        violation_text(r.violation)
     );
     let file = format!("plan-stage{stage}.svg");
     write(&out.join(&file), plan.to_svg(&scenario, &title))?;
@@ -378,19 +380,31 @@ fn cmd_plan(config: &Path, stage: u8, seed: Option<u64>, out: &Path) -> Result<(
         std::slice::from_ref(&file),
     )?;
     say(format_args!(
-        "{} stage {stage} (seed {seed}): from ({:.1}, {:.1}) to ({:.1}, {:.1}); DE length {:.3}, violation {:.3} ({}), {exact}; {} evaluations in {:.2} s; wrote {}",
+        "{} stage {stage} (seed {seed}): from ({:.1}, {:.1}) to ({:.1}, {:.1}); DE length {:.3}, violation {} ({}), {exact}; {} evaluations in {:.2} s; wrote {}",
         scenario.name,
         plan.start.x,
         plan.start.y,
         plan.target.x,
         plan.target.y,
         r.length,
-        r.violation,
+        violation_text(r.violation),
         if r.is_feasible() { "feasible" } else { "infeasible" },
         r.evaluations,
         elapsed,
         out.join(&file).display()
     ))
+}
+
+/// A violation as text: 0 as `0`, a small positive one in scientific notation (so that it never
+/// prints as `0.000` beside "infeasible"), others with three decimals.
+fn violation_text(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() < 0.001 {
+        format!("{v:.2e}")
+    } else {
+        format!("{v:.3}")
+    }
 }
 
 fn progress_bar(total: usize) -> ProgressBar {
@@ -517,4 +531,25 @@ fn cmd_reproduce(
         out.display(),
         written.join(", ")
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_small_violation_never_prints_as_zero() {
+        assert_eq!(violation_text(0.0), "0");
+        assert_eq!(violation_text(0.0004), "4.00e-4");
+        assert_eq!(violation_text(1.5), "1.500");
+    }
+
+    #[test]
+    fn record_specs() {
+        assert!(matches!(parse_record("every=3"), Ok(Record::Every(3))));
+        assert!(matches!(parse_record("none"), Ok(Record::None)));
+        for bad in ["every=0", "every=", "all", "every=-1"] {
+            assert!(parse_record(bad).is_err(), "{bad}");
+        }
+    }
 }
