@@ -209,6 +209,11 @@ fn clip(msg: &str) -> String {
     let mut in_quote = false;
     let mut run = 0;
     for c in msg.chars() {
+        if c.is_control() {
+            // One line whatever the value held: `\n` as the two characters `\` `n`.
+            out.extend(c.escape_default());
+            continue;
+        }
         if c == '"' || c == '`' {
             in_quote = !in_quote;
             run = 0;
@@ -710,6 +715,33 @@ impl Scenario {
         }
         if let Some(off) = self.dog_offset_from_flock {
             finite_point("dog.offset_from_flock", off)?;
+            // The start is (max sheep x, max sheep y) + offset, anywhere in this rectangle.
+            let (lo, hi) = (fl.spawn_min + off, fl.spawn_max + off);
+            if !(f.contains(lo) && f.contains(hi)) {
+                return Err(Issue::new(
+                    "dog.offset_from_flock",
+                    format!(
+                        "the dog can start anywhere in {}, which leaves the field {}",
+                        rect(lo, hi),
+                        rect(f.min, f.max)
+                    ),
+                    "use a smaller offset or a larger field",
+                ));
+            }
+            if let Some(i) = self.obstacles.iter().position(|o| {
+                o.center.clamp(lo, hi).distance_squared(o.center) < o.radius * o.radius
+            }) {
+                return Err(Issue::new(
+                    "dog.offset_from_flock",
+                    format!(
+                        "the dog can start anywhere in {}, which obstacle {i} (centre {}, radius {}) reaches",
+                        rect(lo, hi),
+                        pt(self.obstacles[i].center),
+                        self.obstacles[i].radius
+                    ),
+                    "move the obstacle or change the offset",
+                ));
+            }
             if self.dog_start != fl.spawn_max + off {
                 return Err(Issue::new(
                     "dog.start",
@@ -1247,6 +1279,10 @@ impl FileScenario {
             }
         };
         let mut obstacles = Vec::with_capacity(self.obstacles.len());
+        if let Some(o) = self.obstacles.get(MAX_OBSTACLES).or(self.obstacles.first()) {
+            // "obstacles" (the count) is reported at the first obstacle beyond the limit.
+            put("obstacles", o.span());
+        }
         for (i, o) in self.obstacles.iter().enumerate() {
             put(&format!("obstacles[{i}]"), o.span());
             put(&format!("obstacles[{i}].center"), o.get_ref().center.span());
@@ -1534,10 +1570,22 @@ fn syntax_error(text: &str, origin: &str, e: &toml::de::Error) -> ScenarioError 
     } else {
         explain(first)
     };
+    // A key the message names (in backticks) when the position names none: a missing or
+    // duplicate top-level key.
+    let named_key = || {
+        let key = first.split('`').nth(1)?;
+        (first.starts_with("missing field") || first.starts_with("duplicate key"))
+            .then(|| key.to_string())
+    };
     ScenarioError {
         origin: origin.into(),
         line: span.as_ref().map(|s| line_of(text, s.start)),
-        field: span.as_ref().map(|s| path_at(text, s)).unwrap_or_default(),
+        field: span
+            .as_ref()
+            .map(|s| path_at(text, s))
+            .filter(|f| !f.is_empty())
+            .or_else(named_key)
+            .unwrap_or_default(),
         message,
         hint,
         kind: ErrorKind::Syntax,

@@ -53,9 +53,9 @@ const RUN_LIMIT: Duration = Duration::from_secs(2);
 
 /// More than `MAX_OBSTACLES` obstacles: the error names the field `obstacles` but no line
 /// (`lookup_span` has no span for `obstacles` itself, only for `obstacles[i]`).
-const REQUIRE_LINE_FOR_OBSTACLE_COUNT: bool = false;
+const REQUIRE_LINE_FOR_OBSTACLE_COUNT: bool = true;
 /// A duplicate top-level key (`seed = 1` twice): a line but no field, though the key applies.
-const REQUIRE_FIELD_FOR_DUPLICATE_KEY: bool = false;
+const REQUIRE_FIELD_FOR_DUPLICATE_KEY: bool = true;
 /// An `obstacles = [` array left open (the next line is `key = ...`): a line, no field.
 const REQUIRE_FIELD_FOR_UNCLOSED_ARRAY: bool = false;
 /// A control character between a key and its `=` (`description \u{b}= "..."`: "expected `.`,
@@ -67,20 +67,20 @@ const REQUIRE_FIELD_FOR_BAD_KEY_SYNTAX: bool = false;
 const REQUIRE_FIELD_FOR_DOTTED_OR_QUOTED_KEY: bool = false;
 /// A control character in a table header (`[f\rlock]`): the field echoes it raw
 /// (`f\rlock: invalid table header`), so the message is not one line.
-const REQUIRE_ONE_LINE_FOR_CONTROL_CHARS_IN_HEADERS: bool = false;
+const REQUIRE_ONE_LINE_FOR_CONTROL_CHARS_IN_HEADERS: bool = true;
 /// A top-level key or table missing (an empty file, no `policy = `): "missing key `policy`"
 /// at line 1 with no field, though the missing key is the field.
-const REQUIRE_FIELD_FOR_MISSING_TOP_LEVEL_KEY: bool = false;
+const REQUIRE_FIELD_FOR_MISSING_TOP_LEVEL_KEY: bool = true;
 /// A multi-line string as a `[model]` value (`kind = """a\nb"""`, `neighbours = """a\nb"""`):
 /// the error echoes it with its newlines, so the message is not one line.
-const REQUIRE_ONE_LINE_FOR_MODEL_VALUES: bool = false;
+const REQUIRE_ONE_LINE_FOR_MODEL_VALUES: bool = true;
 /// `[model] neighbours = { count = 5 }` is accepted, but `to_toml_string` writes it as a
 /// `[model.neighbours]` table, which `from_toml_str` rejects ("expected a borrowed string").
 const REQUIRE_NEIGHBOURS_ROUND_TRIP: bool = false;
 /// With `[dog] offset_from_flock`, `validate` checks only the nominal start
 /// (`spawn_max + offset`) against the obstacles; the real start (largest sheep coordinates +
 /// offset) can lie inside one, and the accepted file's run fails to start.
-const REQUIRE_RUN_STARTS_WITH_DOG_OFFSET: bool = false;
+const REQUIRE_RUN_STARTS_WITH_DOG_OFFSET: bool = true;
 
 /// The finding `$what`, tagged as a known defect (not failing the test) while `$flag` is off.
 macro_rules! known {
