@@ -47,6 +47,7 @@ use shepherd_flock::{default_step_cap, Circle, ModelKind, ModelParams, SuccessCr
 use shepherd_planning::{FieldBounds, PolicyError, Unswdst1Config};
 use std::collections::BTreeMap;
 use std::fmt;
+use std::fmt::Write as _;
 use std::ops::Range;
 use std::path::Path;
 use toml::Spanned;
@@ -947,7 +948,6 @@ impl Scenario {
                     offset_from_flock: Some(arr(off)),
                 },
             },
-            model,
             planner: self.planner.clone(),
             obstacles: self
                 .obstacles
@@ -958,7 +958,18 @@ impl Scenario {
                 })
                 .collect(),
         };
-        toml::to_string(&file).unwrap_or_else(|e| format!("# cannot serialise: {e}\n"))
+        let mut text =
+            toml::to_string(&file).unwrap_or_else(|e| format!("# cannot serialise: {e}\n"));
+        // `[model]` by hand, each value inline (`neighbours = { count = 5 }`): the serialiser
+        // would write a nested value as a `[model.neighbours]` sub-table, which the key-by-key
+        // reader of `[model]` does not take.
+        if !model.is_empty() {
+            text.push_str("\n[model]\n");
+            for (k, v) in &model {
+                let _ = writeln!(text, "{k} = {v}");
+            }
+        }
+        text
     }
 }
 
@@ -1132,7 +1143,6 @@ struct OutFile<'a> {
     goal: OutGoal,
     flock: OutFlock,
     dog: OutDog,
-    model: toml::Table,
     planner: Unswdst1Config,
     obstacles: Vec<OutObstacle>,
 }

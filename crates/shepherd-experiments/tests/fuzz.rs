@@ -76,7 +76,7 @@ const REQUIRE_FIELD_FOR_MISSING_TOP_LEVEL_KEY: bool = true;
 const REQUIRE_ONE_LINE_FOR_MODEL_VALUES: bool = true;
 /// `[model] neighbours = { count = 5 }` is accepted, but `to_toml_string` writes it as a
 /// `[model.neighbours]` table, which `from_toml_str` rejects ("expected a borrowed string").
-const REQUIRE_NEIGHBOURS_ROUND_TRIP: bool = false;
+const REQUIRE_NEIGHBOURS_ROUND_TRIP: bool = true;
 /// With `[dog] offset_from_flock`, `validate` checks only the nominal start
 /// (`spawn_max + offset`) against the obstacles; the real start (largest sheep coordinates +
 /// offset) can lie inside one, and the accepted file's run fails to start.

@@ -204,3 +204,16 @@ fn files_that_are_not_scenario_files() {
     assert!(!e.message().is_empty(), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_nested_model_value_round_trips() {
+    // Found by the fuzz test: `neighbours = { count = 5 }` was written back as a
+    // `[model.neighbours]` sub-table that the reader rejected.
+    let text = GOOD.replace(
+        "[planner]",
+        "[model]\nneighbours = { count = 5 }\n\n[planner]",
+    );
+    let s = Scenario::from_toml_str(&text, "x.toml").unwrap();
+    let back = Scenario::from_toml_str(&s.to_toml_string(), "x.toml").unwrap();
+    assert_eq!(back, s);
+}
