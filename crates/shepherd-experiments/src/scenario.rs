@@ -1550,6 +1550,41 @@ fn path_at(text: &str, span: &Range<usize>) -> String {
     }
 }
 
+/// The key a syntax error at `span` most likely concerns when [`path_at`] finds none (a dotted
+/// or quoted key, a stray character in a key, an array left open): the left-hand side of the
+/// `=` on the error's line, quotes and control characters removed, or else that of the nearest
+/// line above it that has one; prefixed with the enclosing table's header.
+fn key_near(text: &str, span: &Range<usize>) -> Option<String> {
+    let offset = span.start.min(text.len());
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let clean = |lhs: &str| {
+        let k: String = lhs
+            .chars()
+            .filter(|c| !c.is_control() && !c.is_whitespace() && *c != '"' && *c != '\'')
+            .collect();
+        (!k.is_empty()).then_some(k)
+    };
+    let mut header = String::new();
+    let mut key = None;
+    for line in text[..line_start]
+        .lines()
+        .chain(text[line_start..].lines().take(1))
+    {
+        if let Some(h) = header_of(line) {
+            header = h;
+            key = None;
+        } else if let Some((lhs, _)) = line.split_once('=') {
+            key = clean(lhs).or(key);
+        }
+    }
+    let key = key?;
+    Some(if header.is_empty() {
+        key
+    } else {
+        format!("{header}.{key}")
+    })
+}
+
 fn header_of(line: &str) -> Option<String> {
     let t = line.trim();
     t.starts_with('[').then(|| {
@@ -1595,6 +1630,7 @@ fn syntax_error(text: &str, origin: &str, e: &toml::de::Error) -> ScenarioError 
             .map(|s| path_at(text, s))
             .filter(|f| !f.is_empty())
             .or_else(named_key)
+            .or_else(|| span.as_ref().and_then(|s| key_near(text, s)))
             .unwrap_or_default(),
         message,
         hint,

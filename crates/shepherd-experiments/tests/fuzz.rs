@@ -57,14 +57,14 @@ const REQUIRE_LINE_FOR_OBSTACLE_COUNT: bool = true;
 /// A duplicate top-level key (`seed = 1` twice): a line but no field, though the key applies.
 const REQUIRE_FIELD_FOR_DUPLICATE_KEY: bool = true;
 /// An `obstacles = [` array left open (the next line is `key = ...`): a line, no field.
-const REQUIRE_FIELD_FOR_UNCLOSED_ARRAY: bool = false;
+const REQUIRE_FIELD_FOR_UNCLOSED_ARRAY: bool = true;
 /// A control character between a key and its `=` (`description \u{b}= "..."`: "expected `.`,
 /// `=`"), or U+0085 before a key (`\u{85}name = "x"`: "invalid key"): a line but no field,
 /// though the key is on that line.
-const REQUIRE_FIELD_FOR_BAD_KEY_SYNTAX: bool = false;
+const REQUIRE_FIELD_FOR_BAD_KEY_SYNTAX: bool = true;
 /// A dotted or quoted key at the top level (`name.x = "a"`, `start.x = [0.0, 0.0]`,
 /// `"radius" = 10`): a line but no field, though the key is on that line.
-const REQUIRE_FIELD_FOR_DOTTED_OR_QUOTED_KEY: bool = false;
+const REQUIRE_FIELD_FOR_DOTTED_OR_QUOTED_KEY: bool = true;
 /// A control character in a table header (`[f\rlock]`): the field echoes it raw
 /// (`f\rlock: invalid table header`), so the message is not one line.
 const REQUIRE_ONE_LINE_FOR_CONTROL_CHARS_IN_HEADERS: bool = true;
