@@ -131,7 +131,8 @@ pub fn run_one<R: Recorder + ?Sized>(
 /// Runs `scenario` once with an explicit `seed` (labelled as run `index`).
 ///
 /// # Errors
-/// As [`run_one`].
+/// As [`run_one`]; also a run whose state went non-finite
+/// ([`shepherd_flock::RunOutcome::diverged`], never with validated inputs).
 pub fn run_with_seed<R: Recorder + ?Sized>(
     scenario: &Scenario,
     index: usize,
@@ -147,6 +148,10 @@ pub fn run_with_seed<R: Recorder + ?Sized>(
     let mut sim =
         Simulation::new(setup, seed).map_err(|e| RunError::new(scenario, index, e.to_string()))?;
     let outcome = sim.run(&mut policy, recorder);
+    if let Some(d) = outcome.diverged {
+        // Never a result with non-finite numbers in it: an error naming the step and agent.
+        return Err(RunError::new(scenario, index, format!("seed {seed}: {d}")));
+    }
     Ok(RunResult {
         index,
         seed,
