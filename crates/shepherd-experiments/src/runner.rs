@@ -10,7 +10,7 @@ use shepherd_flock::{
     spawn_uniform, ChaCha8Rng, Goal, HerdingPolicy, NoRecorder, Recorder, RunOutcome, Setup,
     Simulation, StrombomPolicy, Trajectory, UnswdstPolicy,
 };
-use shepherd_planning::Unswdst1Policy;
+use shepherd_planning::{Navigated, Unswdst1Policy};
 
 /// RNG stream used to spawn the flock (the simulation uses streams 0–2 of the same seed).
 const STREAM_SPAWN: u64 = 3;
@@ -64,11 +64,19 @@ pub type BoxedPolicy = Box<dyn HerdingPolicy + Send>;
 /// # Errors
 /// Invalid planner settings (caught earlier by [`Scenario::validate`]).
 pub fn make_policy(scenario: &Scenario) -> Result<BoxedPolicy, RunError> {
+    // A reactive policy is wrapped only when the scenario asks for navigation, so that its
+    // published behaviour is the plain policy's, bit for bit.
+    let steered = |p: BoxedPolicy| match &scenario.navigation {
+        Some(nav) => Box::new(Navigated::new(p, nav.clone())) as BoxedPolicy,
+        None => p,
+    };
     match scenario.policy {
-        PolicyKind::Strombom => Ok(Box::new(StrombomPolicy)),
-        PolicyKind::Unswdst => Ok(Box::new(UnswdstPolicy)),
+        PolicyKind::Strombom => Ok(steered(Box::new(StrombomPolicy))),
+        PolicyKind::Unswdst => Ok(steered(Box::new(UnswdstPolicy))),
         PolicyKind::Unswdst1 => {
-            Unswdst1Policy::new(scenario.planner.clone(), scenario.planning_bounds())
+            let mut config = scenario.planner.clone();
+            config.navigation = scenario.navigation_config();
+            Unswdst1Policy::new(config, scenario.planning_bounds())
                 .map(|p| Box::new(p) as BoxedPolicy)
                 .map_err(|e| RunError::new(scenario, 0, e.to_string()))
         }

@@ -40,11 +40,17 @@
 //!
 //! [planner]                   # optional: the UNSWDST1 policy's settings, any field of
 //! population = 30             #  shepherd_planning::Unswdst1Config
+//!
+//! [navigation]                # optional, any policy: how the dog's moves go round the
+//! route = true                #  obstacles and escape the stop rule, any field of
+//! escape = true               #  shepherd_planning::NavigationConfig; given, its defaults
+//!                             #  are NavigationConfig::robust(); absent, UNSWDST1 is robust
+//!                             #  and the reactive policies are as published
 //! ```
 
 use serde::{Deserialize, Serialize};
 use shepherd_flock::{default_step_cap, Circle, ModelKind, ModelParams, SuccessCriterion, Vec2};
-use shepherd_planning::{FieldBounds, PolicyError, Unswdst1Config};
+use shepherd_planning::{FieldBounds, NavigationConfig, PolicyError, Unswdst1Config};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::fmt::Write as _;
@@ -433,8 +439,11 @@ pub struct Scenario {
     /// The herding policy.
     pub policy: PolicyKind,
     /// The UNSWDST1 policy's settings (the `[planner]` section; defaults: the paper's DE
-    /// budget and shepherd-planning's documented decisions).
+    /// budget and shepherd-planning's documented decisions). Its `navigation` is replaced by
+    /// [`navigation_config`](Self::navigation_config) when the policy is built.
     pub planner: Unswdst1Config,
+    /// The `[navigation]` section (`None`: absent, each policy's default).
+    pub navigation: Option<NavigationConfig>,
 }
 
 /// Largest seed a TOML file can hold (TOML integers are signed 64-bit).
@@ -477,6 +486,19 @@ impl Scenario {
                 max + offset
             }
         }
+    }
+
+    /// How the dog's moves are steered ([`shepherd_planning::Navigator`]): the `[navigation]`
+    /// section if given; otherwise [`NavigationConfig::robust`] for UNSWDST1 and
+    /// [`NavigationConfig::published`] (routing and escape off, the published behaviour) for
+    /// the reactive policies.
+    pub fn navigation_config(&self) -> NavigationConfig {
+        self.navigation
+            .clone()
+            .unwrap_or_else(|| match self.policy {
+                PolicyKind::Unswdst1 => NavigationConfig::robust(),
+                PolicyKind::Strombom | PolicyKind::Unswdst => NavigationConfig::published(),
+            })
     }
 
     /// The same scenario with another policy.
@@ -830,6 +852,23 @@ impl Scenario {
                 ),
             ));
         }
+        if let Some(nav) = &self.navigation {
+            if let Err((field, reason)) = nav.validate() {
+                return Err(Issue::new(
+                    format!("navigation.{field}"),
+                    reason,
+                    format!(
+                        "remove it for the default, {}",
+                        default_entry(
+                            NavigationConfig::robust(),
+                            field,
+                            "derived from the model parameters",
+                            "see NavigationConfig"
+                        )
+                    ),
+                ));
+            }
+        }
         if let Err(e) = self.planner.validate() {
             return Err(match e {
                 PolicyError::InvalidSetting { field, reason } => Issue::new(
@@ -949,6 +988,7 @@ impl Scenario {
                 },
             },
             planner: self.planner.clone(),
+            navigation: self.navigation.clone(),
             obstacles: self
                 .obstacles
                 .iter()
@@ -1082,6 +1122,7 @@ struct FileScenario {
     obstacles: Vec<Spanned<FileObstacle>>,
     model: Option<Spanned<BTreeMap<Spanned<String>, Spanned<toml::Value>>>>,
     planner: Option<Spanned<BTreeMap<Spanned<String>, Spanned<toml::Value>>>>,
+    navigation: Option<Spanned<BTreeMap<Spanned<String>, Spanned<toml::Value>>>>,
 }
 
 #[derive(Deserialize)]
@@ -1144,6 +1185,8 @@ struct OutFile<'a> {
     flock: OutFlock,
     dog: OutDog,
     planner: Unswdst1Config,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    navigation: Option<NavigationConfig>,
     obstacles: Vec<OutObstacle>,
 }
 
@@ -1319,7 +1362,17 @@ impl FileScenario {
                 for (k, v) in p.get_ref() {
                     put(&format!("planner.{}", k.get_ref()), v.span());
                 }
-                planner_settings(text, origin, p.get_ref())?
+                section_settings(text, origin, "planner", p.get_ref())?
+            }
+        };
+        let navigation = match &self.navigation {
+            None => None,
+            Some(p) => {
+                put("navigation", p.span());
+                for (k, v) in p.get_ref() {
+                    put(&format!("navigation.{}", k.get_ref()), v.span());
+                }
+                Some(section_settings(text, origin, "navigation", p.get_ref())?)
             }
         };
         let name = self.name.unwrap_or_else(|| {
@@ -1362,6 +1415,7 @@ impl FileScenario {
             model,
             policy: *self.policy.get_ref(),
             planner,
+            navigation,
         };
         Ok((scenario, spans))
     }
@@ -1443,20 +1497,21 @@ fn model_params(
         })
 }
 
-/// The `[planner]` section, key by key, so that an unknown key or a wrong type is reported at
-/// its own line (not the section header's).
-fn planner_settings(
+/// A settings section (`[planner]`, `[navigation]`), key by key, so that an unknown key or a
+/// wrong type is reported at its own line (not the section header's).
+fn section_settings<T: serde::de::DeserializeOwned>(
     text: &str,
     origin: &str,
+    section: &str,
     keys: &BTreeMap<Spanned<String>, Spanned<toml::Value>>,
-) -> Result<Unswdst1Config, ScenarioError> {
+) -> Result<T, ScenarioError> {
     let at = |span: Range<usize>, key: &str, e: toml::de::Error| {
         let first = e.message().trim().lines().next().unwrap_or("").to_string();
         let (message, hint) = explain(&first);
         ScenarioError {
             origin: origin.into(),
             line: Some(line_of(text, span.start)),
-            field: format!("planner.{key}"),
+            field: format!("{section}.{key}"),
             message,
             hint,
             kind: ErrorKind::Syntax,
@@ -1466,7 +1521,7 @@ fn planner_settings(
     for (k, v) in keys {
         let key = k.get_ref();
         let single = toml::Table::from_iter([(key.clone(), v.get_ref().clone())]);
-        if let Err(e) = toml::Value::Table(single).try_into::<Unswdst1Config>() {
+        if let Err(e) = toml::Value::Table(single).try_into::<T>() {
             let unknown = e.message().starts_with("unknown field");
             let span = if unknown { k.span() } else { v.span() };
             return Err(at(span, key, e));
@@ -1474,13 +1529,13 @@ fn planner_settings(
         all.insert(key.clone(), v.get_ref().clone());
     }
     toml::Value::Table(all)
-        .try_into::<Unswdst1Config>()
+        .try_into::<T>()
         .map_err(|e| ScenarioError {
             origin: origin.into(),
             line: None,
-            field: "planner".into(),
+            field: section.into(),
             message: e.message().trim().to_string(),
-            hint: "check the [planner] section".into(),
+            hint: format!("check the [{section}] section"),
             kind: ErrorKind::Syntax,
         })
 }
@@ -1995,6 +2050,7 @@ neighbours = "all_others"
                 inertia in proptest::option::of(0.0f64..2.0),
                 population in proptest::option::of(4usize..100),
                 kind in prop_oneof![Just(FieldKind::Open), Just(FieldKind::Paddock)],
+                nav in proptest::option::of((any::<bool>(), any::<bool>(), 1u64..50, proptest::option::of(0.0f64..20.0))),
             ) -> Scenario {
                 let mut model = ModelParams::default();
                 if let Some(h) = inertia {
@@ -2024,6 +2080,13 @@ neighbours = "all_others"
                     model,
                     policy,
                     planner,
+                    navigation: nav.map(|(route, escape, after, clearance)| NavigationConfig {
+                        route,
+                        escape,
+                        escape_after: after,
+                        clearance,
+                        ..NavigationConfig::robust()
+                    }),
                 }
             }
         }

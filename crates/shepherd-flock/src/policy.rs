@@ -40,6 +40,11 @@ pub struct DogCommand {
     /// value is ignored. It exists for dogs whose speed varies (the paper's remark on constant
     /// speeds) and for policies that move along a planned path at their own pace.
     pub step: Option<f64>,
+    /// Move even if the stop rule would hold the dog this step (a policy's documented escape
+    /// from a sheep pinned against an obstacle next to the dog; see
+    /// [`away_from_close_sheep`](WorldView::away_from_close_sheep)). `false` by default: the
+    /// model's stop rule applies.
+    pub ignore_stop_rule: bool,
 }
 
 impl DogCommand {
@@ -49,6 +54,7 @@ impl DogCommand {
             target: Some(target),
             mode,
             step: None,
+            ignore_stop_rule: false,
         }
     }
 
@@ -58,6 +64,15 @@ impl DogCommand {
             target: None,
             mode,
             step: None,
+            ignore_stop_rule: false,
+        }
+    }
+
+    /// The same command, moving even when the stop rule would hold the dog.
+    pub fn ignoring_stop_rule(self) -> Self {
+        Self {
+            ignore_stop_rule: true,
+            ..self
         }
     }
 
@@ -155,6 +170,28 @@ impl WorldView<'_> {
     /// Whether the stop rule holds dog `dog` this step.
     pub fn dog_must_stop(&self, dog: usize) -> bool {
         crate::dog::dog_must_stop(self.dogs[dog], self.sheep, self.params.stop_distance())
+    }
+
+    /// The unit direction away from the sheep that hold dog `dog` under the stop rule: the
+    /// normalised sum of the unit vectors from each sheep closer than the stop distance to the
+    /// dog; away from the GCM if that sum is zero (or no sheep is that close), and zero if the
+    /// dog is on the GCM too. The back-off direction of a dog escaping a deadlock (a sheep
+    /// pinned between it and an obstacle cannot flee, so the dog never moves again).
+    pub fn away_from_close_sheep(&self, dog: usize) -> Vec2 {
+        let d = self.dogs[dog];
+        let r = self.params.stop_distance();
+        let r2 = r * r;
+        let sum: Vec2 = self
+            .sheep
+            .iter()
+            .filter(|s| s.distance_squared(d) < r2)
+            .map(|&s| crate::vecmath::unit(d - s))
+            .sum();
+        let away = crate::vecmath::unit(sum);
+        if away != Vec2::ZERO {
+            return away;
+        }
+        crate::vecmath::unit(d - self.gcm)
     }
 }
 

@@ -288,7 +288,7 @@ impl Simulation {
             let cmd = policy.decide(&view, d, &mut self.rng_policy);
             let noise = random_unit(&mut self.rng_dogs);
             self.modes[d] = cmd.mode;
-            let stop = dog_must_stop(pos, &self.sheep, stop_distance);
+            let stop = !cmd.ignore_stop_rule && dog_must_stop(pos, &self.sheep, stop_distance);
             self.stopped[d] = stop;
             self.dog_next[d] = match cmd.target {
                 Some(target) if !stop && target.is_finite() => {

@@ -38,6 +38,7 @@ impl HerdingPolicy for Fixed {
             target: self.target,
             mode: DogMode::Other(7),
             step: None,
+            ignore_stop_rule: false,
         }
     }
     fn name(&self) -> &str {
@@ -262,6 +263,67 @@ fn dog_steps_towards_its_target_and_obeys_the_stop_rule() {
     sim.step(&mut up);
     assert_eq!(sim.dogs()[0], Vec2::ZERO);
     assert!(sim.dogs_stopped()[0]);
+}
+
+/// A policy that backs away from the close sheep, ignoring the stop rule.
+struct Escape;
+
+impl HerdingPolicy for Escape {
+    fn decide(&mut self, w: &WorldView<'_>, dog: usize, _rng: &mut ChaCha8Rng) -> DogCommand {
+        let away = w.away_from_close_sheep(dog);
+        DogCommand::go(w.dogs[dog] + 10.0 * away, DogMode::Other(9)).ignoring_stop_rule()
+    }
+    fn name(&self) -> &str {
+        "escape"
+    }
+}
+
+#[test]
+fn a_command_ignoring_the_stop_rule_moves_the_dog_away_from_the_close_sheep() {
+    let params = ModelParams {
+        dog_noise_weight: 0.0,
+        ..Default::default()
+    };
+    // Sheep at (5.9, 0) and (0, 5.9): both within 3·r_a = 6 of the dog at the origin, so the
+    // stop rule would hold it; the escape direction is −(1, 1)/√2, one step δ_s = 1.5 long.
+    let sheep = vec![Vec2::new(5.9, 0.0), Vec2::new(0.0, 5.9)];
+    let mut sim = Simulation::new(setup(params.clone(), sheep, Vec2::ZERO, vec![]), 1).unwrap();
+    let away = sim.view().away_from_close_sheep(0);
+    assert!(close(away, Vec2::splat(-0.5f64.sqrt()), 1e-12), "{away:?}");
+    sim.step(&mut Escape);
+    assert!(close(
+        sim.dogs()[0],
+        Vec2::splat(-1.5 * 0.5f64.sqrt()),
+        1e-12
+    ));
+    assert!(!sim.dogs_stopped()[0]);
+    assert_eq!(sim.dog_modes()[0], DogMode::Other(9));
+    // No sheep within the stop distance: away from the GCM ((20, 0) → −x).
+    let sim = Simulation::new(
+        setup(
+            params.clone(),
+            vec![Vec2::new(20.0, 0.0)],
+            Vec2::ZERO,
+            vec![],
+        ),
+        1,
+    )
+    .unwrap();
+    assert!(close(sim.view().away_from_close_sheep(0), -Vec2::X, 1e-12));
+    // Two close sheep exactly opposite: their pushes cancel, so away from the GCM
+    // ((0, 14) with a third sheep far up → −y).
+    let sheep = vec![
+        Vec2::new(3.0, 1.0),
+        Vec2::new(-3.0, 1.0),
+        Vec2::new(0.0, 40.0),
+    ];
+    let sim =
+        Simulation::new(setup(params.clone(), sheep, Vec2::new(0.0, 1.0), vec![]), 1).unwrap();
+    assert!(close(sim.view().away_from_close_sheep(0), -Vec2::Y, 1e-12));
+    // Dog on the GCM with no close sheep: zero.
+    let sheep = vec![Vec2::new(30.0, 0.0), Vec2::new(-30.0, 0.0)];
+    let sim = Simulation::new(setup(params, sheep, Vec2::ZERO, vec![]), 1).unwrap();
+    assert_eq!(sim.view().away_from_close_sheep(0), Vec2::ZERO);
 }
 
 #[test]

@@ -39,6 +39,7 @@ mod error;
 mod exact;
 mod grid;
 mod initial;
+mod navigate;
 mod planner;
 mod policy;
 mod problem;
@@ -47,6 +48,9 @@ pub use bounds::FieldBounds;
 pub use error::{ExactError, PlanError, ProblemError};
 pub use exact::{exact_shortest_path, ExactPath, PathPiece, MAX_EXACT_CIRCLES};
 pub use initial::InitialPaths;
+pub use navigate::{
+    route_step, Navigated, NavigationConfig, NavigationStats, Navigator, RouteStep,
+};
 pub use planner::{plan, plan_stage1, plan_stage2, ExactComparison, PlanReport, PlannerConfig};
 pub use policy::{
     place_driving_point, DrivingPointRule, PlanStage, PolicyError, PolicyPlan, ResolvedSettings,

@@ -1,6 +1,7 @@
 //! The UNSWDST1 policy's settings (the `[planner]` section of a scenario) and their validation.
 
 use crate::initial::InitialPaths;
+use crate::navigate::NavigationConfig;
 use crate::planner::PlannerConfig;
 use crate::problem::{PathConfig, MAX_SAMPLES};
 use serde::{Deserialize, Serialize};
@@ -167,6 +168,14 @@ pub struct Unswdst1Config {
     /// cohesive flock breathes around `f(N)` (measured on the authors' model, whose `f(N)` is
     /// about the flock's own size; see the README, "Stage-2 collecting"). Range `[1, 1e6]`.
     pub stage2_collect_factor: f64,
+    /// How every move goes through the field (the `[planner.navigation]` table): routed round
+    /// the obstacles, with a stall detector that triggers a replan and an escape from the stop
+    /// rule (default: [`NavigationConfig::robust`]; [`NavigationConfig::published`] turns
+    /// routing and the escape off). See [`Navigator`](crate::Navigator). Not part of the
+    /// serialised `[planner]` section: a scenario sets it from its own `[navigation]` section,
+    /// shared by every policy.
+    #[serde(skip)]
+    pub navigation: NavigationConfig,
 }
 
 impl Default for Unswdst1Config {
@@ -200,6 +209,7 @@ impl Default for Unswdst1Config {
             stage2_go_around: true,
             stage2_shrink_replan: 0.75,
             stage2_collect_factor: 1.0,
+            navigation: NavigationConfig::robust(),
         }
     }
 }
@@ -418,6 +428,16 @@ impl Unswdst1Config {
         if !(1.0..=max).contains(&self.stage2_collect_factor) {
             return Err(invalid("stage2_collect_factor", "must be in [1, 1e6]"));
         }
-        Ok(())
+        self.navigation.validate().map_err(|(field, reason)| {
+            invalid(
+                match field {
+                    "clearance" => "navigation.clearance",
+                    "escape_after" => "navigation.escape_after",
+                    "escape_steps" => "navigation.escape_steps",
+                    _ => "navigation.stall_steps",
+                },
+                &reason,
+            )
+        })
     }
 }

@@ -9,6 +9,7 @@ pub use config::{PolicyError, ResolvedSettings, Stage1Pace, Unswdst1Config};
 pub use driving::{place_driving_point, DrivingPointRule};
 
 use crate::bounds::FieldBounds;
+use crate::navigate::{NavigationStats, Navigator};
 use crate::planner::{plan_stage1, plan_stage2, PlanReport, PlannerConfig};
 use rand::Rng;
 use shepherd_de::{feasibility_cmp, Evaluation};
@@ -101,6 +102,8 @@ pub struct Unswdst1Stats {
     /// Stage-2 replans because the flock radius shrank below `stage2_shrink_replan` of the
     /// radius the path was planned with.
     pub replan_shrunk: u64,
+    /// Replans (either stage) because the navigator saw the dog stall.
+    pub replan_stalled: u64,
     /// Stage-1 attempts given up because the dog was inside a sheep's safety circle.
     pub dog_in_safety_circle: u64,
     /// Stage-1 attempts given up because no driving point fitted.
@@ -211,6 +214,7 @@ enum Trigger {
     Stray,
     Infeasible,
     Shrunk,
+    Stalled,
 }
 
 /// The paper's UNSWDST1: UNSWDST with the two-stage DE path planner (paper, "Two-Phase
@@ -275,6 +279,9 @@ pub struct Unswdst1Policy {
     last_stage1: Option<PolicyPlan>,
     last_stage2: Option<PolicyPlan>,
     stats: Unswdst1Stats,
+    navigator: Navigator,
+    /// The navigator saw a stall: replan the current stage at the next decision.
+    stalled: bool,
 }
 
 /// The box `b` grown to contain `p`.
@@ -353,6 +360,7 @@ impl Unswdst1Policy {
     fn fresh(config: Unswdst1Config, field: FieldBounds) -> Self {
         Self {
             planner: config.planner(),
+            navigator: Navigator::new(config.navigation.clone()),
             config,
             bounds: field,
             stage: PlanStage::Stage1,
@@ -364,6 +372,7 @@ impl Unswdst1Policy {
             last_stage1: None,
             last_stage2: None,
             stats: Unswdst1Stats::default(),
+            stalled: false,
         }
     }
 
@@ -395,6 +404,11 @@ impl Unswdst1Policy {
     /// The counters of this run.
     pub fn stats(&self) -> &Unswdst1Stats {
         &self.stats
+    }
+
+    /// What the navigator did this run (routed steps, escapes, stalls).
+    pub fn navigation_stats(&self) -> &NavigationStats {
+        self.navigator.stats()
     }
 
     /// The stage-2 flock radii now: `(wanted, planned)`. Wanted: `min(R_flock, f(N)) + pad`
@@ -449,6 +463,9 @@ impl Unswdst1Policy {
                 return None;
             }
             trigger = self.stage1_trigger(w, s, p, i);
+            if trigger.is_none() && std::mem::take(&mut self.stalled) {
+                trigger = Some(Trigger::Stalled);
+            }
         }
         let allowed = self
             .last_stage1_attempt
@@ -458,6 +475,7 @@ impl Unswdst1Policy {
                 Some(Trigger::EndInvalid) => self.stats.replan_end_invalid += 1,
                 Some(Trigger::PathIntruded) => self.stats.replan_path_intruded += 1,
                 Some(Trigger::OffPath) => self.stats.replan_off_path += 1,
+                Some(Trigger::Stalled) => self.stats.replan_stalled += 1,
                 _ => {}
             }
             self.last_stage1_attempt = Some(w.step);
@@ -648,10 +666,13 @@ impl Unswdst1Policy {
         let radii = self.stage2_flock_radii(w);
         let (wanted, r) = radii;
         let mut path = self.stage2_path.take();
-        let trigger = path.as_mut().and_then(|p| {
+        let mut trigger = path.as_mut().and_then(|p| {
             let i = p.advance(w.gcm);
             self.stage2_trigger(w, radii, p, i)
         });
+        if path.is_some() && trigger.is_none() && std::mem::take(&mut self.stalled) {
+            trigger = Some(Trigger::Stalled);
+        }
         // Replans wait until the flock is clear of the obstacles by the wanted radius: a plan
         // from a GCM near an obstacle must use a smaller radius, and may thread a gap the
         // flock cannot pass.
@@ -664,6 +685,7 @@ impl Unswdst1Policy {
                 Some(Trigger::Stray) => self.stats.replan_stray += 1,
                 Some(Trigger::Infeasible) => self.stats.replan_infeasible += 1,
                 Some(Trigger::Shrunk) => self.stats.replan_shrunk += 1,
+                Some(Trigger::Stalled) => self.stats.replan_stalled += 1,
                 _ => {}
             }
             self.last_stage2_attempt = Some(w.step);
@@ -707,11 +729,9 @@ impl Unswdst1Policy {
     }
 }
 
-impl HerdingPolicy for Unswdst1Policy {
-    fn decide(&mut self, w: &WorldView<'_>, dog: usize, rng: &mut ChaCha8Rng) -> DogCommand {
-        if dog != 0 {
-            return w.unswdst_command();
-        }
+impl Unswdst1Policy {
+    /// Where dog 0 should go this step (before the navigator routes it).
+    fn plan_and_decide(&mut self, w: &WorldView<'_>, rng: &mut ChaCha8Rng) -> DogCommand {
         let s = self.config.resolved(w.params);
         if self.stage == PlanStage::Stage1 {
             if let Some(cmd) = self.approach(w, &s, rng) {
@@ -722,6 +742,20 @@ impl HerdingPolicy for Unswdst1Policy {
             self.stats.stage2_started_at = Some(w.step);
         }
         self.drive(w, rng)
+    }
+}
+
+impl HerdingPolicy for Unswdst1Policy {
+    fn decide(&mut self, w: &WorldView<'_>, dog: usize, rng: &mut ChaCha8Rng) -> DogCommand {
+        if dog != 0 {
+            return w.unswdst_command();
+        }
+        let cmd = self.plan_and_decide(w, rng);
+        let cmd = self.navigator.steer(w, 0, cmd);
+        if self.navigator.take_stall() {
+            self.stalled = true;
+        }
+        cmd
     }
 
     fn reset(&mut self) {

@@ -1,0 +1,299 @@
+//! Moving the dog through a cluttered field without wedging or deadlocking: every move routed
+//! round the obstacles, a stall detector, and an escape from the stop rule.
+//!
+//! A policy decides *where* the dog should go (a collecting point, a driving point, a sample of
+//! a planned path); [`Navigator::steer`] turns that into *how* it gets there this step. The
+//! model then adds the noise, the obstacles' repulsion and the stop rule as before.
+
+mod route;
+
+pub use route::{route_step, RouteStep};
+
+use serde::{Deserialize, Serialize};
+use shepherd_flock::{ChaCha8Rng, DogCommand, HerdingPolicy, ModelParams, WorldView};
+use shepherd_geom::math::Vec2;
+
+/// Settings of a [`Navigator`]: the `navigation` table of a scenario (`[planner.navigation]`
+/// for UNSWDST1, `[navigation]` for the reactive policies). Every field is optional.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NavigationConfig {
+    /// Route every move round the obstacles grown by `clearance` ([`route_step`]) instead of
+    /// heading straight for the target.
+    pub route: bool,
+    /// The clearance a route keeps from the obstacles. `None`: the model's obstacle range plus
+    /// half a dog step (5.75 by default), so a dog on its route is outside every obstacle's
+    /// repulsion. Range `[0, 1e6]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub clearance: Option<f64>,
+    /// Escape the stop rule: after it has held the dog for `escape_after` consecutive steps
+    /// while the policy wanted to move, the dog backs off for `escape_steps` steps, away from
+    /// the sheep that hold it ([`WorldView::away_from_close_sheep`]), ignoring the rule.
+    pub escape: bool,
+    /// Consecutive held steps before an escape (10). Range `1..=1_000_000`.
+    pub escape_after: u64,
+    /// Steps an escape lasts (4: 6 units at the default `δ_s`, beyond the 3·r_a = 6 stop
+    /// distance from a sheep the dog touched). Range `1..=1_000_000`.
+    pub escape_steps: u64,
+    /// A stall is `stall_steps` consecutive steps (25) in which the dog, told to move, stays
+    /// within `2·δ_s` of one point; the navigator counts it and its policy may replan
+    /// ([`Navigator::take_stall`]). Range `1..=1_000_000`.
+    pub stall_steps: u64,
+}
+
+impl Default for NavigationConfig {
+    fn default() -> Self {
+        Self::robust()
+    }
+}
+
+impl NavigationConfig {
+    /// Largest value of the step counts.
+    pub const MAX_STEPS: u64 = 1_000_000;
+    /// Largest clearance.
+    pub const MAX_CLEARANCE: f64 = 1e6;
+
+    /// Routing and escape on (UNSWDST1's default).
+    pub fn robust() -> Self {
+        Self {
+            route: true,
+            clearance: None,
+            escape: true,
+            escape_after: 10,
+            escape_steps: 4,
+            stall_steps: 25,
+        }
+    }
+
+    /// Routing and escape off: the published reactive behaviour (the reactive policies'
+    /// default); the stall detector still counts.
+    pub fn published() -> Self {
+        Self {
+            route: false,
+            escape: false,
+            ..Self::robust()
+        }
+    }
+
+    /// The clearance for `params`.
+    pub fn clearance_for(&self, params: &ModelParams) -> f64 {
+        self.clearance
+            .unwrap_or(params.obstacle_range + 0.5 * params.dog_step)
+    }
+
+    /// Checks the ranges; `Err((field, reason))` names the first bad one.
+    pub fn validate(&self) -> Result<(), (&'static str, String)> {
+        if let Some(c) = self.clearance {
+            if !(c.is_finite() && (0.0..=Self::MAX_CLEARANCE).contains(&c)) {
+                return Err(("clearance", format!("must be in [0, 1e6], got {c}")));
+            }
+        }
+        for (field, v) in [
+            ("escape_after", self.escape_after),
+            ("escape_steps", self.escape_steps),
+            ("stall_steps", self.stall_steps),
+        ] {
+            if !(1..=Self::MAX_STEPS).contains(&v) {
+                return Err((field, format!("must be in 1..=1000000, got {v}")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What a [`Navigator`] did in one run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct NavigationStats {
+    /// Steps on which the move was routed round an obstacle.
+    pub routed_steps: u64,
+    /// Steps on which even the plain obstacles left no way (the dog headed straight).
+    pub blocked_steps: u64,
+    /// Escapes from the stop rule started.
+    pub escapes: u64,
+    /// Stalls detected.
+    pub stalls: u64,
+    /// The longest time (steps) the dog, told to move, stayed within `2·δ_s` of one point.
+    pub longest_stall: u64,
+}
+
+/// The per-dog state of navigation: see the [module docs](self) and [`NavigationConfig`].
+#[derive(Debug, Clone)]
+pub struct Navigator {
+    config: NavigationConfig,
+    held: u64,
+    escape_left: u64,
+    anchor: Option<(Vec2, u64)>,
+    stall_pending: bool,
+    stats: NavigationStats,
+}
+
+impl Navigator {
+    /// A navigator with `config` (checked by [`NavigationConfig::validate`] by its owner).
+    pub fn new(config: NavigationConfig) -> Self {
+        Self {
+            config,
+            held: 0,
+            escape_left: 0,
+            anchor: None,
+            stall_pending: false,
+            stats: NavigationStats::default(),
+        }
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &NavigationConfig {
+        &self.config
+    }
+
+    /// What it did since the last [`reset`](Self::reset).
+    pub fn stats(&self) -> &NavigationStats {
+        &self.stats
+    }
+
+    /// Forget the run.
+    pub fn reset(&mut self) {
+        *self = Self::new(self.config.clone());
+    }
+
+    /// Whether a stall was detected since the last call (then cleared): the owner's cue to
+    /// replan.
+    pub fn take_stall(&mut self) -> bool {
+        std::mem::take(&mut self.stall_pending)
+    }
+
+    /// This step's command for dog `dog`, given the policy's `cmd`: an escape if the stop rule
+    /// has held the dog too long, else `cmd` with its target replaced by the next point of its
+    /// route round the obstacles. A command to stay is returned as it is.
+    pub fn steer(&mut self, w: &WorldView<'_>, dog: usize, cmd: DogCommand) -> DogCommand {
+        let pos = w.dogs[dog];
+        let Some(target) = cmd.target else {
+            self.held = 0;
+            self.anchor = None;
+            return cmd;
+        };
+        self.watch_stall(w, pos);
+        if self.config.escape {
+            if self.escape_left > 0 {
+                self.escape_left -= 1;
+                return self.escape(w, dog, cmd);
+            }
+            if w.dog_must_stop(dog) {
+                self.held += 1;
+                if self.held >= self.config.escape_after {
+                    self.held = 0;
+                    self.stats.escapes += 1;
+                    self.escape_left = self.config.escape_steps - 1;
+                    return self.escape(w, dog, cmd);
+                }
+            } else {
+                self.held = 0;
+            }
+        }
+        if !self.config.route {
+            return cmd;
+        }
+        let clearance = self.config.clearance_for(w.params);
+        match route_step(pos, target, w.obstacles, clearance, w.params.dog_step) {
+            RouteStep::Direct => cmd,
+            RouteStep::Around { next, .. } => {
+                self.stats.routed_steps += 1;
+                DogCommand {
+                    target: Some(next),
+                    ..cmd
+                }
+            }
+            RouteStep::Blocked => {
+                self.stats.blocked_steps += 1;
+                cmd
+            }
+        }
+    }
+
+    /// A step away from the sheep that hold the dog, ignoring the stop rule.
+    fn escape(&self, w: &WorldView<'_>, dog: usize, cmd: DogCommand) -> DogCommand {
+        let away = w.away_from_close_sheep(dog);
+        DogCommand {
+            target: Some(w.dogs[dog] + away * (2.0 * w.params.dog_step).max(1.0)),
+            ..cmd
+        }
+        .ignoring_stop_rule()
+    }
+
+    /// The stall detector: an anchor point and the step it was set; a dog more than `2·δ_s`
+    /// from the anchor moves it.
+    fn watch_stall(&mut self, w: &WorldView<'_>, pos: Vec2) {
+        let radius = 2.0 * w.params.dog_step;
+        let (anchor, since) = match self.anchor {
+            Some((a, t)) if a.distance(pos) <= radius => (a, t),
+            _ => (pos, w.step),
+        };
+        self.anchor = Some((anchor, since));
+        let stalled_for = w.step - since;
+        self.stats.longest_stall = self.stats.longest_stall.max(stalled_for);
+        if stalled_for > 0 && stalled_for % self.config.stall_steps == 0 {
+            self.stats.stalls += 1;
+            self.stall_pending = true;
+        }
+    }
+}
+
+/// Any policy with its moves steered by a [`Navigator`] per dog: how the reactive policies
+/// (Strömbom's, UNSWDST) get routing and the stop-rule escape as an option (a scenario's
+/// `[navigation]` section), their published behaviour staying the default.
+///
+/// ```
+/// use shepherd_flock::UnswdstPolicy;
+/// use shepherd_planning::{Navigated, NavigationConfig};
+///
+/// let policy = Navigated::new(UnswdstPolicy, NavigationConfig::robust());
+/// assert_eq!(shepherd_flock::HerdingPolicy::name(&policy), "unswdst");
+/// ```
+#[derive(Debug, Clone)]
+pub struct Navigated<P> {
+    inner: P,
+    config: NavigationConfig,
+    navigators: Vec<Navigator>,
+}
+
+impl<P> Navigated<P> {
+    /// `inner`, steered with `config` (check it with [`NavigationConfig::validate`]).
+    pub fn new(inner: P, config: NavigationConfig) -> Self {
+        Self {
+            inner,
+            config,
+            navigators: Vec::new(),
+        }
+    }
+
+    /// The wrapped policy.
+    pub fn inner(&self) -> &P {
+        &self.inner
+    }
+
+    /// The navigator of dog `dog`, once it has decided.
+    pub fn navigator(&self, dog: usize) -> Option<&Navigator> {
+        self.navigators.get(dog)
+    }
+}
+
+impl<P: HerdingPolicy> HerdingPolicy for Navigated<P> {
+    fn decide(&mut self, w: &WorldView<'_>, dog: usize, rng: &mut ChaCha8Rng) -> DogCommand {
+        let cmd = self.inner.decide(w, dog, rng);
+        while self.navigators.len() <= dog {
+            self.navigators.push(Navigator::new(self.config.clone()));
+        }
+        let nav = &mut self.navigators[dog];
+        let cmd = nav.steer(w, dog, cmd);
+        nav.take_stall();
+        cmd
+    }
+
+    fn reset(&mut self) {
+        self.inner.reset();
+        self.navigators.clear();
+    }
+
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+}

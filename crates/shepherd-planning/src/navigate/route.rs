@@ -1,0 +1,252 @@
+//! One move through the field: head straight for the target if nothing is in the way, else
+//! along the shortest path round the obstacles grown by a clearance.
+
+use crate::exact::{exact_shortest_path, ExactPath, PathPiece, MAX_EXACT_CIRCLES};
+use shepherd_geom::math::Vec2;
+use shepherd_geom::Circle;
+
+/// How a move from the dog to its target goes (see [`route_step`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RouteStep {
+    /// Nothing is in the way: head straight for the target.
+    Direct,
+    /// Head for `next`, a point of the shortest path round the grown obstacles; `length` is
+    /// that path's length and `clearance` the growth it kept (the wanted one, or 0 if only the
+    /// plain obstacles leave a way).
+    Around {
+        /// Where to head this step.
+        next: Vec2,
+        /// Length of the whole route.
+        length: f64,
+        /// The clearance the route keeps from the obstacles.
+        clearance: f64,
+    },
+    /// No way round even the plain obstacles (the target is enclosed), or more obstacles than
+    /// the exact planner takes ([`MAX_EXACT_CIRCLES`]): head straight, as without routing.
+    Blocked,
+}
+
+/// The point `p` pushed radially out of every obstacle that contains it (to its boundary
+/// plus a relative margin), a few passes for overlapping ones; `None` if it is still inside
+/// one after them.
+pub(crate) fn outside_obstacles(p: Vec2, obstacles: &[Circle]) -> Option<Vec2> {
+    let mut p = p;
+    for _ in 0..8 {
+        let mut moved = false;
+        for o in obstacles {
+            if !o.contains(p) {
+                continue;
+            }
+            let d = p - o.center;
+            let dir = if d == Vec2::ZERO {
+                Vec2::X
+            } else {
+                d / d.length()
+            };
+            let margin = 1e-9 * (1.0 + o.radius + o.center.abs().max_element());
+            p = o.center + dir * (o.radius + margin);
+            moved = true;
+        }
+        if !moved {
+            return Some(p);
+        }
+    }
+    (!obstacles.iter().any(|o| o.contains(p))).then_some(p)
+}
+
+/// The obstacles grown by `clearance`, each growth cut back so that neither `from` nor `to`
+/// is inside (a dog already within the clearance of an obstacle, or a target close to one,
+/// still gets a route: the cut circle passes just inside the end point).
+fn grown(obstacles: &[Circle], clearance: f64, from: Vec2, to: Vec2) -> Vec<Circle> {
+    obstacles
+        .iter()
+        .filter(|o| o.radius > 0.0)
+        .map(|o| {
+            let mut r = o.radius + clearance;
+            for p in [from, to] {
+                let d = p.distance(o.center);
+                if d < r {
+                    r = (d * (1.0 - 1e-9)).max(o.radius);
+                }
+            }
+            Circle::new(o.center, r)
+        })
+        .collect()
+}
+
+/// The point at arc length `s` along `path` (its end if `s` is past it).
+fn point_along(path: &ExactPath, s: f64) -> Vec2 {
+    let mut left = s;
+    for piece in &path.pieces {
+        let len = piece.length();
+        if left <= len && len > 0.0 {
+            return piece.point_at(left / len);
+        }
+        left -= len;
+    }
+    path.pieces.last().map_or(Vec2::ZERO, PathPiece::end)
+}
+
+/// How the dog at `from` moves toward `to` this step without walking into the obstacles'
+/// repulsion range, heading `lookahead` along its route.
+///
+/// The obstacles are grown by `clearance` (the policy passes the model's obstacle range plus a
+/// margin, so a dog on the route is outside every obstacle's repulsion), each growth cut back
+/// so that neither end is inside. If the straight segment misses every grown obstacle, the move
+/// is [`RouteStep::Direct`]. Otherwise the dog heads for the point `lookahead` along the
+/// shortest path round them ([`exact_shortest_path`], tangent visibility graph); if the grown
+/// obstacles close every way (gaps narrower than twice the clearance), the plain ones are
+/// tried. A target inside an obstacle is replaced by its radial projection out of it.
+///
+/// Why: the model moves the dog along `unit(target − dog) + 2·repulsion`; between two
+/// obstacles closer than twice the repulsion range, or in front of one with the target behind
+/// it, that sum has equilibria where the dog stays for hundreds of steps (issue 16's wedged
+/// UNSWDST1 runs). A route outside the range has none.
+///
+/// ```
+/// use shepherd_geom::{Circle, Vec2};
+/// use shepherd_planning::{route_step, RouteStep};
+///
+/// let wall = [Circle::new(Vec2::new(10.0, 0.0), 3.0)];
+/// // Nothing in the way of a target to the north: straight.
+/// assert_eq!(route_step(Vec2::ZERO, Vec2::new(0.0, 20.0), &wall, 5.0, 1.5), RouteStep::Direct);
+/// // A target behind the obstacle: round it, 5 clear of its edge.
+/// match route_step(Vec2::ZERO, Vec2::new(20.0, 0.0), &wall, 5.0, 1.5) {
+///     RouteStep::Around { next, length, clearance } => {
+///         assert!((next.length() - 1.5).abs() < 1e-9 && next.y.abs() > 0.5);
+///         assert!(length > 20.0 && clearance == 5.0);
+///     }
+///     other => panic!("{other:?}"),
+/// }
+/// ```
+pub fn route_step(
+    from: Vec2,
+    to: Vec2,
+    obstacles: &[Circle],
+    clearance: f64,
+    lookahead: f64,
+) -> RouteStep {
+    if obstacles.is_empty() || !from.is_finite() || !to.is_finite() {
+        return RouteStep::Direct;
+    }
+    let Some(to) = outside_obstacles(to, obstacles) else {
+        return RouteStep::Blocked;
+    };
+    let clearance = if clearance.is_finite() {
+        clearance.max(0.0)
+    } else {
+        0.0
+    };
+    let wanted = grown(obstacles, clearance, from, to);
+    if !wanted.iter().any(|c| c.intersects_segment(from, to)) {
+        return RouteStep::Direct;
+    }
+    if wanted.len() > MAX_EXACT_CIRCLES {
+        return RouteStep::Blocked;
+    }
+    let mut tries = vec![(clearance, wanted)];
+    if clearance > 0.0 {
+        tries.push((0.0, grown(obstacles, 0.0, from, to)));
+    }
+    for (kept, circles) in tries {
+        if let Ok(path) = exact_shortest_path(from, to, &circles, 0.0) {
+            return RouteStep::Around {
+                next: point_along(&path, lookahead.max(0.0)),
+                length: path.length,
+                clearance: kept,
+            };
+        }
+    }
+    RouteStep::Blocked
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn a_gap_narrower_than_twice_the_clearance_is_avoided() {
+        // Two obstacles 7 apart edge to edge (issue 16's wedge): with clearance 5.5 the gap is
+        // closed and the route goes round the pair; with clearance 3 it goes through.
+        let pair = [
+            Circle::new(Vec2::new(-13.5, 0.0), 10.0),
+            Circle::new(Vec2::new(13.5, 0.0), 10.0),
+        ];
+        let (from, to) = (Vec2::new(0.0, 30.0), Vec2::new(0.0, -30.0));
+        let RouteStep::Around { length, .. } = route_step(from, to, &pair, 5.5, 1.5) else {
+            panic!("expected a detour");
+        };
+        assert!(length > 70.0, "{length}");
+        assert_eq!(route_step(from, to, &pair, 3.0, 1.5), RouteStep::Direct);
+    }
+
+    #[test]
+    fn ends_within_the_clearance_still_get_a_route() {
+        // The dog 2 from the obstacle's edge (inside its 5.5 clearance), the target behind it.
+        let o = [Circle::new(Vec2::ZERO, 10.0)];
+        let from = Vec2::new(-12.0, 0.0);
+        match route_step(from, Vec2::new(30.0, 0.0), &o, 5.5, 1.5) {
+            RouteStep::Around {
+                next, clearance, ..
+            } => {
+                assert!((clearance - 5.5).abs() < 1e-15);
+                // 1.5 along an arc of the cut circle through the dog: a chord just under 1.5.
+                let chord = next.distance(from);
+                assert!(chord <= 1.5 + 1e-9 && chord > 1.45, "{next:?}");
+                assert!(next.length() >= 12.0 - 1e-6);
+            }
+            other => panic!("{other:?}"),
+        }
+        // A target inside the obstacle: projected out, then reached round it.
+        assert!(matches!(
+            route_step(from, Vec2::new(5.0, 0.0), &o, 5.5, 1.5),
+            RouteStep::Around { .. }
+        ));
+    }
+
+    #[test]
+    fn an_enclosed_target_is_blocked_and_a_closed_gap_falls_back_to_the_plain_obstacles() {
+        // A ring of 12 overlapping obstacles round the origin.
+        let ring: Vec<Circle> = (0..12)
+            .map(|k| {
+                let a = f64::from(k) * std::f64::consts::TAU / 12.0;
+                Circle::new(20.0 * Vec2::new(a.cos(), a.sin()), 6.0)
+            })
+            .collect();
+        assert_eq!(
+            route_step(Vec2::new(50.0, 0.0), Vec2::ZERO, &ring, 3.0, 1.5),
+            RouteStep::Blocked
+        );
+        // A ring with gaps of ≈ 4.35 (radius 4): closed at clearance 3, open with the plain
+        // obstacles.
+        let open: Vec<Circle> = ring.iter().map(|c| Circle::new(c.center, 4.0)).collect();
+        match route_step(Vec2::new(50.0, 0.0), Vec2::ZERO, &open, 3.0, 1.5) {
+            RouteStep::Around { clearance, .. } => assert!(clearance.abs() < 1e-15),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    proptest! {
+        /// The heading point is `lookahead` from the dog (or the route's end), and outside
+        /// every plain obstacle.
+        #[test]
+        fn the_next_point_is_one_lookahead_along_and_outside_the_obstacles(
+            cx in 10.0..40.0f64, cy in -10.0..10.0f64, r in 1.0..8.0f64,
+            tx in 45.0..90.0f64, ty in -20.0..20.0f64, c in 0.0..6.0f64,
+        ) {
+            let o = [Circle::new(Vec2::new(cx, cy), r)];
+            let to = Vec2::new(tx, ty);
+            match route_step(Vec2::ZERO, to, &o, c, 1.5) {
+                RouteStep::Direct => prop_assert!(!o[0].intersects_segment(Vec2::ZERO, to)),
+                RouteStep::Around { next, length, .. } => {
+                    prop_assert!(length >= to.length() - 1e-9);
+                    // 1.5 of arc: a chord of at most 1.5 (an arc when the dog is on a cut circle).
+                    prop_assert!(next.length() <= 1.5 + 1e-6 && next.length() > 1.0);
+                    prop_assert!(!o[0].contains(next));
+                }
+                RouteStep::Blocked => prop_assert!(false, "one obstacle never blocks"),
+            }
+        }
+    }
+}
