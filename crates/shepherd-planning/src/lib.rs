@@ -49,7 +49,8 @@ pub use error::{ExactError, PlanError, ProblemError};
 pub use exact::{exact_shortest_path, ExactPath, PathPiece, MAX_EXACT_CIRCLES};
 pub use initial::InitialPaths;
 pub use navigate::{
-    route_step, Navigated, NavigationConfig, NavigationStats, Navigator, RouteStep,
+    route_step, routed_collecting_point, Navigated, NavigationConfig, NavigationStats, Navigator,
+    RouteStep,
 };
 pub use planner::{plan, plan_stage1, plan_stage2, ExactComparison, PlanReport, PlannerConfig};
 pub use policy::{

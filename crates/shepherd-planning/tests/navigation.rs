@@ -41,7 +41,7 @@ fn sim(sheep: Vec<Vec2>, dog: Vec2, obstacles: Vec<Circle>, seed: u64) -> Simula
 /// Two obstacles 7 apart edge to edge, the dog north of the gap and its target south of it; a
 /// sheep far away so that nothing else happens. Returns the steps until the dog is within 2 of
 /// the target (or `None` after `cap` steps) and the navigator's longest stall.
-fn through_the_gap(config: NavigationConfig, seed: u64, cap: u64) -> (Option<u64>, u64) {
+fn through_the_gap(config: NavigationConfig, seed: u64, cap: u64) -> (Option<u64>, u64, u64) {
     let pair = vec![
         Circle::new(Vec2::new(-13.5, 0.0), 10.0),
         Circle::new(Vec2::new(13.5, 0.0), 10.0),
@@ -62,19 +62,23 @@ fn through_the_gap(config: NavigationConfig, seed: u64, cap: u64) -> (Option<u64
             break;
         }
     }
-    (reached, policy.navigator(0).unwrap().stats().longest_stall)
+    let stats = policy.navigator(0).unwrap().stats();
+    (reached, stats.longest_stall, stats.stalls)
 }
 
 #[test]
 fn the_published_dog_wedges_in_a_narrow_gap_and_the_routed_dog_goes_round() {
     for seed in 0..5 {
-        let (reached, stall) = through_the_gap(NavigationConfig::published(), seed, 400);
+        let (reached, stall, stalls) = through_the_gap(NavigationConfig::published(), seed, 400);
         assert_eq!(
             reached, None,
             "seed {seed}: the straight-line dog got through"
         );
         assert!(stall > 100, "seed {seed}: longest stall {stall}");
-        let (reached, stall) = through_the_gap(NavigationConfig::robust(), seed, 400);
+        // One stall counted per 25 steps of it.
+        assert!(stalls >= stall / 25, "seed {seed}: {stalls} stalls");
+        let (reached, stall, stalls) = through_the_gap(NavigationConfig::robust(), seed, 400);
+        assert_eq!(stalls, 0);
         // Round one obstacle at 5.75 clearance: ≈ 90 of path at 1.5 per step.
         let steps = reached.unwrap_or_else(|| panic!("seed {seed}: the routed dog never arrived"));
         assert!(steps < 90, "seed {seed}: {steps} steps");

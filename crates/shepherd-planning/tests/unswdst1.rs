@@ -58,3 +58,30 @@ fn unswdst1_herds_20_sheep_past_13_obstacles() {
         mean(&base)
     );
 }
+
+#[test]
+fn stage1_gives_up_after_its_timeout_and_never_without_one() {
+    // Factor 0.01: the deadline is the first plan's step + ⌈0.01 · steps needed⌉ + 20, far
+    // before the dog can reach the driving point (≈ 150 steps away).
+    let quick = Unswdst1Config {
+        stage1_timeout_factor: 0.01,
+        ..Unswdst1Config::default()
+    };
+    let mut p = Unswdst1Policy::new(quick, layouts::FIELD).unwrap();
+    run(&mut p, 3);
+    let s = *p.stats();
+    assert!(s.stage1_timed_out, "{s:?}");
+    let started = s.stage2_started_at.unwrap();
+    assert!((20..=25).contains(&started), "stage 2 from step {started}");
+    // Factor 0: never; the default (2) does not fire on this open scene.
+    for factor in [0.0, 2.0] {
+        let config = Unswdst1Config {
+            stage1_timeout_factor: factor,
+            ..Unswdst1Config::default()
+        };
+        let mut p = Unswdst1Policy::new(config, layouts::FIELD).unwrap();
+        run(&mut p, 3);
+        assert!(!p.stats().stage1_timed_out, "factor {factor}");
+        assert!(p.stats().stage2_started_at.unwrap() > 60);
+    }
+}

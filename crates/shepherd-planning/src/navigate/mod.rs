@@ -297,3 +297,127 @@ impl<P: HerdingPolicy> HerdingPolicy for Navigated<P> {
         self.inner.name()
     }
 }
+
+/// The collecting point behind sheep `k` for a push along the sheep's own way back to the
+/// flock: `r_a` behind the sheep on the line from the point `2·r_a` along the sheep's route to
+/// the GCM round the obstacles grown by `clearance` ([`route_step`]), instead of the straight
+/// line from the GCM ([`ModelParams::collecting_point`] with that point for the GCM). With
+/// nothing in the way it is the model's collecting point.
+///
+/// Why: a sheep cannot be pushed through a gap narrower than twice the obstacles' repulsion
+/// range (the obstacles push it back harder than the dog pushes it on), so a sheep in a pocket
+/// between two close obstacles, collected straight toward the GCM beyond the gap, is pushed
+/// into the pocket's end for good (issue 16's dense layouts).
+pub fn routed_collecting_point(w: &WorldView<'_>, k: usize, clearance: f64) -> Vec2 {
+    let sheep = w.sheep[k];
+    let r_a = w.params.sheep_sheep_range;
+    match route_step(sheep, w.gcm, w.obstacles, clearance, 2.0 * r_a) {
+        RouteStep::Around { next, .. } => w.params.collecting_point(sheep, next),
+        RouteStep::Direct | RouteStep::Blocked => w.collecting_point(k),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use shepherd_flock::{Field, Goal, SuccessCriterion};
+    use shepherd_geom::Circle;
+
+    #[test]
+    fn a_sheep_behind_a_narrow_gap_is_collected_round_the_obstacles() {
+        // Two obstacles 4 apart edge to edge between the sheep (south) and the flock (north).
+        let obstacles = [
+            Circle::new(Vec2::new(-12.0, 0.0), 10.0),
+            Circle::new(Vec2::new(12.0, 0.0), 10.0),
+        ];
+        let mut sheep = vec![Vec2::new(0.0, -12.0)];
+        sheep.extend((0..9).map(|i| Vec2::new(f64::from(i % 3), 60.0 + f64::from(i / 3))));
+        let params = ModelParams::default();
+        let goal = Goal {
+            region: Circle::new(Vec2::new(0.0, 200.0), 10.0),
+            criterion: SuccessCriterion::AllSheep,
+            max_steps: 10,
+        };
+        let w = WorldView {
+            sheep: &sheep,
+            sheep_headings: &[],
+            dogs: &[Vec2::new(0.0, -40.0)],
+            goal: &goal,
+            obstacles: &obstacles,
+            field: &Field::Open,
+            params: &params,
+            step: 0,
+            gcm: shepherd_flock::gcm(&sheep),
+        };
+        let straight = w.collecting_point(0);
+        // Straight: r_a = 2 below the sheep, pushing it north into the gap.
+        assert!(
+            straight.distance(Vec2::new(0.0, -14.0)) < 0.1,
+            "{straight:?}"
+        );
+        let routed = routed_collecting_point(&w, 0, 5.5);
+        // Routed: the push goes along the sheep's way round one obstacle, so it is r_a from
+        // the sheep and has turned sideways.
+        assert!((routed.distance(sheep[0]) - 2.0).abs() < 1e-9);
+        let push = sheep[0] - routed;
+        assert!(push.x.abs() > push.y.abs(), "{push:?}");
+        // No obstacle in the way: the model's point.
+        let clear: [Circle; 0] = [];
+        let w = WorldView {
+            obstacles: &clear,
+            ..w
+        };
+        assert_eq!(routed_collecting_point(&w, 0, 5.5), w.collecting_point(0));
+    }
+
+    #[test]
+    fn settings_out_of_range_are_named() {
+        assert!(NavigationConfig::robust().validate().is_ok());
+        let bad = |c: NavigationConfig| c.validate().unwrap_err().0;
+        let r = NavigationConfig::robust;
+        assert_eq!(
+            bad(NavigationConfig {
+                clearance: Some(-1.0),
+                ..r()
+            }),
+            "clearance"
+        );
+        assert_eq!(
+            bad(NavigationConfig {
+                clearance: Some(f64::NAN),
+                ..r()
+            }),
+            "clearance"
+        );
+        assert_eq!(
+            bad(NavigationConfig {
+                escape_after: 0,
+                ..r()
+            }),
+            "escape_after"
+        );
+        assert_eq!(
+            bad(NavigationConfig {
+                escape_steps: 0,
+                ..r()
+            }),
+            "escape_steps"
+        );
+        assert_eq!(
+            bad(NavigationConfig {
+                stall_steps: 2_000_000,
+                ..r()
+            }),
+            "stall_steps"
+        );
+        let p = ModelParams::default();
+        assert!((r().clearance_for(&p) - 5.75).abs() < 1e-12);
+        let c = NavigationConfig {
+            clearance: Some(2.0),
+            ..r()
+        };
+        assert!((c.clearance_for(&p) - 2.0).abs() < 1e-12);
+        let published = NavigationConfig::published();
+        assert!(!published.route && !published.escape);
+    }
+}

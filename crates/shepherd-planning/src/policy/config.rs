@@ -135,6 +135,11 @@ pub struct Unswdst1Config {
     pub stage1_exit_angle_deg: Option<f64>,
     /// Stage 1: how fast the dog moves along its planned path (see [`Stage1Pace`]).
     pub stage1_pace: Stage1Pace,
+    /// Stage 1: give up and start stage 2 once stage 1 has lasted this many times the steps
+    /// its first feasible plan needs at `δ_s` (plus 20), so that replans among dense
+    /// obstacles, each round a different side, cannot keep the dog away from the flock while
+    /// it disperses (2; `0` = never). Range `[0, 1e6]`.
+    pub stage1_timeout_factor: f64,
     /// Stage 2: cap the flock radius at the herd radius `f(N) = r_a·N^(2/3)` (true): sheep
     /// farther than `f(N)` are collected anyway, so the flock being driven is at most that wide.
     pub cap_flock_radius: bool,
@@ -201,6 +206,7 @@ impl Default for Unswdst1Config {
             stage1_after_collecting: false,
             stage1_exit_angle_deg: None,
             stage1_pace: Stage1Pace::DogStep,
+            stage1_timeout_factor: 2.0,
             cap_flock_radius: true,
             flock_radius_pad: None,
             lookahead_extra: 5.0,
@@ -394,6 +400,7 @@ impl Unswdst1Config {
             ("lookahead_extra", Some(self.lookahead_extra)),
             ("stray_min", Some(self.stray_min)),
             ("stage1_search_margin", self.stage1_search_margin),
+            ("stage1_timeout_factor", Some(self.stage1_timeout_factor)),
         ];
         for (field, v) in non_negative {
             if let Some(v) = v {

@@ -9,7 +9,7 @@ pub use config::{PolicyError, ResolvedSettings, Stage1Pace, Unswdst1Config};
 pub use driving::{place_driving_point, DrivingPointRule};
 
 use crate::bounds::FieldBounds;
-use crate::navigate::{NavigationStats, Navigator};
+use crate::navigate::{routed_collecting_point, NavigationStats, Navigator};
 use crate::planner::{plan_stage1, plan_stage2, PlanReport, PlannerConfig};
 use rand::Rng;
 use shepherd_de::{feasibility_cmp, Evaluation};
@@ -108,6 +108,9 @@ pub struct Unswdst1Stats {
     pub dog_in_safety_circle: u64,
     /// Stage-1 attempts given up because no driving point fitted.
     pub no_driving_point: u64,
+    /// Whether stage 1 ran out of time ([`Unswdst1Config::stage1_timeout_factor`]) and
+    /// stage 2 started without the dog at the driving point.
+    pub stage1_timed_out: bool,
     /// Plans that returned an error (not expected; the policy then falls back to UNSWDST).
     pub plan_errors: u64,
     /// Steps decided by the UNSWDST fallback.
@@ -282,6 +285,9 @@ pub struct Unswdst1Policy {
     navigator: Navigator,
     /// The navigator saw a stall: replan the current stage at the next decision.
     stalled: bool,
+    /// The step at which stage 1 gives up ([`Unswdst1Config::stage1_timeout_factor`]), set
+    /// by its first feasible plan.
+    stage1_deadline: Option<u64>,
 }
 
 /// The box `b` grown to contain `p`.
@@ -373,6 +379,7 @@ impl Unswdst1Policy {
             last_stage2: None,
             stats: Unswdst1Stats::default(),
             stalled: false,
+            stage1_deadline: None,
         }
     }
 
@@ -443,7 +450,7 @@ impl Unswdst1Policy {
         let dog = w.dogs[0];
         if self.config.stage1_after_collecting && flock_spread(w.sheep, w.gcm) > w.herd_radius() {
             self.stats.fallback_steps += 1;
-            return Some(w.unswdst_command());
+            return Some(self.unswdst_command(w));
         }
         if let Some(limit) = self.config.stage1_exit_angle_deg {
             let back = w.gcm - w.goal.region.center;
@@ -454,6 +461,10 @@ impl Unswdst1Policy {
             {
                 return None;
             }
+        }
+        if self.stage1_deadline.is_some_and(|t| w.step >= t) {
+            self.stats.stage1_timed_out = true;
+            return None;
         }
         let mut path = self.stage1_path.take();
         let mut trigger = None;
@@ -496,7 +507,7 @@ impl Unswdst1Policy {
             self.stage1_path = Some(p);
             return Some(cmd);
         }
-        let cmd = w.unswdst_command();
+        let cmd = self.unswdst_command(w);
         if cmd.mode == DogMode::Driving && sheep_within(w.sheep, dog, s.safety_radius) {
             return None;
         }
@@ -603,7 +614,14 @@ impl Unswdst1Policy {
                 report,
             });
             if feasible {
-                return Some(Tracked::new(samples));
+                let path = Tracked::new(samples);
+                let factor = self.config.stage1_timeout_factor;
+                if self.stage1_deadline.is_none() && factor > 0.0 {
+                    let need = path.cum[path.cum.len() - 1] / w.params.dog_step.max(1e-9);
+                    let steps = (factor * need).ceil() as u64; // saturating cast
+                    self.stage1_deadline = Some(w.step.saturating_add(steps).saturating_add(20));
+                }
+                return Some(path);
             }
             self.stats.stage1_infeasible += 1;
         }
@@ -696,7 +714,7 @@ impl Unswdst1Policy {
         }
         let Some(mut p) = path else {
             self.stats.fallback_steps += 1;
-            return w.unswdst_command();
+            return self.unswdst_command(w);
         };
         let i = p.advance(w.gcm);
         let n = w.sheep.len();
@@ -711,7 +729,7 @@ impl Unswdst1Policy {
         let collect_radius = self.config.stage2_collect_factor * w.herd_radius();
         let (target, mode) = match unswdst_collect_target(w.sheep, w.gcm, sub_goal, collect_radius)
         {
-            Some(k) => (w.collecting_point(k), DogMode::Collecting),
+            Some(k) => (self.collecting_point(w, k), DogMode::Collecting),
             None => (
                 w.params.driving_point(w.gcm, sub_goal, n),
                 DogMode::DrivingPath,
@@ -730,6 +748,25 @@ impl Unswdst1Policy {
 }
 
 impl Unswdst1Policy {
+    /// The collecting point behind sheep `k`: with routing on, behind it on its way back to
+    /// the flock round the obstacles ([`routed_collecting_point`]); else the model's.
+    fn collecting_point(&self, w: &WorldView<'_>, k: usize) -> Vec2 {
+        let nav = &self.config.navigation;
+        if nav.route {
+            routed_collecting_point(w, k, w.params.obstacle_range + 0.5 * w.params.sheep_step)
+        } else {
+            w.collecting_point(k)
+        }
+    }
+
+    /// UNSWDST's move (the fallback), with [`collecting_point`](Self::collecting_point).
+    fn unswdst_command(&self, w: &WorldView<'_>) -> DogCommand {
+        match w.unswdst_collect_target() {
+            Some(k) => DogCommand::go(self.collecting_point(w, k), DogMode::Collecting),
+            None => DogCommand::go(w.driving_point(), DogMode::Driving),
+        }
+    }
+
     /// Where dog 0 should go this step (before the navigator routes it).
     fn plan_and_decide(&mut self, w: &WorldView<'_>, rng: &mut ChaCha8Rng) -> DogCommand {
         let s = self.config.resolved(w.params);
