@@ -1,4 +1,5 @@
-//! The `shepherd` command-line tool: run, validate and reproduce the paper's experiments.
+//! The `shepherd` command-line tool: run, validate and reproduce the paper's experiments, and
+//! run the robustness suite.
 //!
 //! A thin layer over `shepherd-experiments`: argument parsing, progress bars, file writing and
 //! one-line error messages.
@@ -14,11 +15,14 @@ use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use shepherd_experiments::builtin::PaperModel;
+use shepherd_experiments::robustness::{
+    acceptance_markdown, run_suite, suite_markdown, summary_markdown, SuiteEntry, SuiteSpec,
+};
 use shepherd_experiments::{
     begin_set, plan_initial, planner_quality, report_markdown, run_seed, run_tables, run_with_seed,
     table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan, table2_plan,
     table2_plan_for, trajectory_svg, write_atomic, write_figures, write_manifest, AtomicFile,
-    CsvTrajectoryWriter, Scenario, TablePlan, MAX_RUNS,
+    CsvTrajectoryWriter, PolicyKind, Scenario, TablePlan, MAX_RUNS,
 };
 use shepherd_planning::PlanStage;
 use std::io::{IsTerminal as _, Write as _};
@@ -91,6 +95,64 @@ enum Command {
         #[arg(long)]
         variants: bool,
     },
+    /// Run the robustness suite (every policy on seeded random obstacle layouts); write
+    /// robustness.md and robustness.json.
+    Robustness {
+        /// The preset the other options change: `ci` (5 layouts, 2 seeds, N = 20) or `full`
+        /// (50 layouts, 5 seeds, N = 20 and 80).
+        #[arg(long, value_enum, default_value_t = SizeArg::Ci)]
+        size: SizeArg,
+        /// Number of layouts (classes cycle: 5 cover every class).
+        #[arg(long)]
+        layouts: Option<usize>,
+        /// Runs per layout, N and policy.
+        #[arg(long)]
+        seeds: Option<usize>,
+        /// Flock sizes, comma-separated (e.g. 20,80).
+        #[arg(long, value_delimiter = ',')]
+        n: Option<Vec<usize>>,
+        /// Policies, comma-separated.
+        #[arg(long, value_enum, value_delimiter = ',')]
+        policies: Option<Vec<PolicyArg>>,
+        /// The herding model (its paper Table-2 scene is the base).
+        #[arg(long, value_enum, default_value_t = ModelArg::Strombom)]
+        model: ModelArg,
+        /// The base seed of the layouts and runs.
+        #[arg(long, default_value_t = shepherd_experiments::robustness::DEFAULT_BASE_SEED)]
+        seed: u64,
+        /// Output directory.
+        #[arg(long, default_value = "out/robustness")]
+        out: PathBuf,
+    },
+}
+
+/// `robustness --size`.
+#[derive(Clone, Copy, ValueEnum)]
+enum SizeArg {
+    /// 5 layouts × 2 seeds × N = 20, every policy (30 runs).
+    Ci,
+    /// 50 layouts × 5 seeds × N = 20 and 80, every policy (1 500 runs).
+    Full,
+}
+
+/// `robustness --policies`.
+#[derive(Clone, Copy, ValueEnum)]
+enum PolicyArg {
+    /// Strömbom et al. 2014.
+    Strombom,
+    /// The paper's UNSWDST.
+    Unswdst,
+    /// UNSWDST with the two-stage DE planner.
+    Unswdst1,
+}
+
+/// `robustness --model`.
+#[derive(Clone, Copy, ValueEnum)]
+enum ModelArg {
+    /// Strömbom's parameters (`configs/table2-13-large.toml`).
+    Strombom,
+    /// The authors' model (`configs/authors/table2-13-large.toml`).
+    Authors,
 }
 
 /// `--record`: every K-th frame, or none.
@@ -208,6 +270,42 @@ fn dispatch(cli: Cli) -> Result<()> {
             out,
             variants,
         } => cmd_reproduce(table, runs, variants, &out),
+        Command::Robustness {
+            size,
+            layouts,
+            seeds,
+            n,
+            policies,
+            model,
+            seed,
+            out,
+        } => {
+            let mut spec = match size {
+                SizeArg::Ci => SuiteSpec::ci(),
+                SizeArg::Full => SuiteSpec::full(),
+            };
+            spec.layouts = layouts.unwrap_or(spec.layouts);
+            spec.seeds = seeds.unwrap_or(spec.seeds);
+            spec.ns = n.unwrap_or(spec.ns);
+            if let Some(p) = policies {
+                spec.entries = p
+                    .into_iter()
+                    .map(|p| {
+                        SuiteEntry::policy(match p {
+                            PolicyArg::Strombom => PolicyKind::Strombom,
+                            PolicyArg::Unswdst => PolicyKind::Unswdst,
+                            PolicyArg::Unswdst1 => PolicyKind::Unswdst1,
+                        })
+                    })
+                    .collect();
+            }
+            spec.model = match model {
+                ModelArg::Strombom => shepherd_flock::ModelKind::Strombom,
+                ModelArg::Authors => shepherd_flock::ModelKind::Authors,
+            };
+            spec.base_seed = seed;
+            cmd_robustness(&spec, &out)
+        }
     }
 }
 
@@ -420,6 +518,40 @@ fn progress_bar(total: usize) -> ProgressBar {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }
     bar
+}
+
+fn cmd_robustness(spec: &SuiteSpec, out: &Path) -> Result<()> {
+    // A bad spec fails before the output directory is touched.
+    spec.validate()?;
+    begin_set(out)?;
+    let total = spec.total_runs();
+    let bar = progress_bar(total);
+    let start = Instant::now();
+    let report = run_suite(spec, |_, _| bar.inc(1))?;
+    bar.finish_and_clear();
+    let runs_s = start.elapsed().as_secs_f64();
+    let files = ["robustness.md", "robustness.json"].map(String::from);
+    write(&out.join(&files[0]), suite_markdown(&report))?;
+    write(&out.join(&files[1]), report.to_json() + "\n")?;
+    let total_s = start.elapsed().as_secs_f64();
+    write_manifest(
+        out,
+        &command_line(),
+        Some(spec.base_seed),
+        &[("runs", runs_s), ("total", total_s)],
+        &files,
+    )?;
+    say(summary_markdown(&report))?;
+    let acceptance = acceptance_markdown(&report);
+    if !acceptance.is_empty() {
+        say(acceptance)?;
+    }
+    let threads = rayon::current_num_threads();
+    say(format_args!(
+        "{total} runs in {runs_s:.1} s on {threads} threads; wrote in {}: {}, manifest.json",
+        out.display(),
+        files.join(", ")
+    ))
 }
 
 /// Seeds per layout of the planner-quality tables (both stages).

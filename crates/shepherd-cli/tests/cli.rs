@@ -268,3 +268,89 @@ fn reproduce_everything_writes_the_report_and_figures() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn robustness_writes_its_report_and_manifest() {
+    let dir = scratch("robust");
+    let stdout = shepherd_ok(&[
+        "robustness",
+        "--layouts",
+        "2",
+        "--seeds",
+        "1",
+        "--n",
+        "20",
+        "--policies",
+        "unswdst,unswdst1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    // The summary table and the acceptance list on stdout.
+    assert!(stdout.contains("| unswdst1 | 20 |"), "{stdout}");
+    assert!(stdout.contains("| unswdst | 20 |"), "{stdout}");
+    assert!(
+        stdout.contains("unswdst1 success over every run"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("4 runs in"), "{stdout}");
+    let md = std::fs::read_to_string(dir.join("robustness.md")).unwrap();
+    assert!(md.starts_with("# Robustness suite"));
+    assert!(md.contains("| 00-sparse | sparse |") && md.contains("| 01-dense | dense |"));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("robustness.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["runs"].as_array().unwrap().len(), 4);
+    assert_eq!(json["rows"].as_array().unwrap().len(), 4);
+    assert_eq!(json["spec"]["base_seed"], 16);
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["complete"], true);
+    assert_eq!(manifest["files"].as_array().unwrap().len(), 2);
+    // Same arguments, same files.
+    let args = [
+        "robustness",
+        "--layouts",
+        "2",
+        "--seeds",
+        "1",
+        "--n",
+        "20",
+        "--policies",
+        "unswdst,unswdst1",
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    shepherd_ok(&args);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("robustness.md")).unwrap(),
+        md
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn robustness_rejects_bad_counts_before_writing() {
+    let dir = scratch("robust-bad");
+    for (flag, value) in [
+        ("--layouts", "0"),
+        ("--seeds", "0"),
+        ("--n", "0"),
+        ("--n", "20,20"),
+        ("--policies", "unswdst,unswdst"),
+    ] {
+        let out = shepherd(&["robustness", flag, value, "--out", dir.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(1), "{flag} {value}");
+        let stderr = text(&out.stderr);
+        assert!(stderr.starts_with("error: robustness suite: "), "{stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+        assert!(
+            !dir.exists(),
+            "{flag} {value}: the output directory was created"
+        );
+    }
+    // Usage errors are clap's (exit 2).
+    let out = shepherd(&["robustness", "--policies", "nope"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = shepherd(&["robustness", "--size", "huge"]);
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -19,6 +19,7 @@ pub mod paper;
 mod planning;
 pub mod render;
 mod report;
+pub mod robustness;
 mod runner;
 mod scenario;
 pub mod stats;
