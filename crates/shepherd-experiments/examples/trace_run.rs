@@ -21,7 +21,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let setup = initial_setup(&scenario, seed)?;
     let goal = setup.goal.region;
     let mut sim = Simulation::new(setup, seed)?;
-    let mut policy = Unswdst1Policy::new(scenario.planner.clone(), scenario.planning_bounds())?;
+    let mut config = scenario.planner.clone();
+    config.navigation = scenario.navigation_config();
+    let mut policy = Unswdst1Policy::new(config, scenario.planning_bounds())?;
     println!("step stage mode dog gcm→goal in_goal max_from_gcm");
     let mut last_plan = None;
     let cap = sim.goal().max_steps;

@@ -117,7 +117,19 @@ fn the_stop_rule_holds_the_published_dog_for_good_and_the_escape_releases_it() {
         longest <= robust.escape_after,
         "robust: held {longest} steps"
     );
-    assert!(escapes > 5, "robust: {escapes} escapes");
+    assert!(escapes >= 1, "robust: {escapes} escapes");
+    // Without the detour the dog walks straight back into the sheep and escapes again and
+    // again.
+    let no_detour = NavigationConfig {
+        detour_steps: 0,
+        ..robust
+    };
+    let (longest, again) = pinned(no_detour.clone(), 300);
+    assert!(
+        longest <= no_detour.escape_after,
+        "no detour: held {longest}"
+    );
+    assert!(again > 5 && again > escapes, "no detour: {again} escapes");
 }
 
 #[test]

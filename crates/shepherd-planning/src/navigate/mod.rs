@@ -35,6 +35,11 @@ pub struct NavigationConfig {
     /// Steps an escape lasts (4: 6 units at the default `δ_s`, beyond the 3·r_a = 6 stop
     /// distance from a sheep the dog touched). Range `1..=1_000_000`.
     pub escape_steps: u64,
+    /// After an escape, for this many steps (40) the route also goes round every nearby
+    /// sheep's stop disc (radius: the stop distance + `δ_s/2`), and a target inside one is
+    /// moved to its edge: the dog walks round the sheep that pinned it to their far side
+    /// instead of straight back into them. `0`: no detour. Range `0..=1_000_000`.
+    pub detour_steps: u64,
     /// A stall is `stall_steps` consecutive steps (25) in which the dog, told to move, stays
     /// within `2·δ_s` of one point; the navigator counts it and its policy may replan
     /// ([`Navigator::take_stall`]). Range `1..=1_000_000`.
@@ -61,6 +66,7 @@ impl NavigationConfig {
             escape: true,
             escape_after: 10,
             escape_steps: 4,
+            detour_steps: 40,
             stall_steps: 25,
         }
     }
@@ -97,6 +103,10 @@ impl NavigationConfig {
                 return Err((field, format!("must be in 1..=1000000, got {v}")));
             }
         }
+        if self.detour_steps > Self::MAX_STEPS {
+            let v = self.detour_steps;
+            return Err(("detour_steps", format!("must be in 0..=1000000, got {v}")));
+        }
         Ok(())
     }
 }
@@ -122,6 +132,7 @@ pub struct Navigator {
     config: NavigationConfig,
     held: u64,
     escape_left: u64,
+    detour_left: u64,
     anchor: Option<(Vec2, u64)>,
     stall_pending: bool,
     stats: NavigationStats,
@@ -134,6 +145,7 @@ impl Navigator {
             config,
             held: 0,
             escape_left: 0,
+            detour_left: 0,
             anchor: None,
             stall_pending: false,
             stats: NavigationStats::default(),
@@ -183,6 +195,7 @@ impl Navigator {
                     self.held = 0;
                     self.stats.escapes += 1;
                     self.escape_left = self.config.escape_steps - 1;
+                    self.detour_left = self.config.detour_steps;
                     return self.escape(w, dog, cmd);
                 }
             } else {
@@ -193,7 +206,14 @@ impl Navigator {
             return cmd;
         }
         let clearance = self.config.clearance_for(w.params);
-        match route_step(pos, target, w.obstacles, clearance, w.params.dog_step) {
+        let step = if self.detour_left > 0 {
+            self.detour_left -= 1;
+            let circles = detour_circles(w, pos, target, clearance);
+            route_step(pos, target, &circles, 0.0, w.params.dog_step)
+        } else {
+            route_step(pos, target, w.obstacles, clearance, w.params.dog_step)
+        };
+        match step {
             RouteStep::Direct => cmd,
             RouteStep::Around { next, .. } => {
                 self.stats.routed_steps += 1;
@@ -207,6 +227,11 @@ impl Navigator {
                 cmd
             }
         }
+    }
+
+    /// Whether the dog is walking round the sheep after an escape.
+    pub fn is_detouring(&self) -> bool {
+        self.detour_left > 0
     }
 
     /// A step away from the sheep that hold the dog, ignoring the stop rule.
@@ -235,6 +260,39 @@ impl Navigator {
             self.stall_pending = true;
         }
     }
+}
+
+/// The most sheep a detour goes round (the nearest to the dog).
+const MAX_DETOUR_SHEEP: usize = 64;
+
+/// The circles a detour goes round: the obstacles grown by `clearance`, and the stop discs
+/// (stop distance + `δ_s/2`) of the sheep within `|target − dog| + stop distance` of the dog
+/// (the nearest [`MAX_DETOUR_SHEEP`]).
+fn detour_circles(
+    w: &WorldView<'_>,
+    dog: Vec2,
+    target: Vec2,
+    clearance: f64,
+) -> Vec<shepherd_geom::Circle> {
+    use shepherd_geom::Circle;
+    let disc = w.params.stop_distance() + 0.5 * w.params.dog_step;
+    let reach = dog.distance(target) + disc;
+    let mut near: Vec<(f64, Vec2)> = w
+        .sheep
+        .iter()
+        .map(|&s| (s.distance_squared(dog), s))
+        .filter(|&(d2, _)| d2 < reach * reach)
+        .collect();
+    // Total order on the distances (all finite), ties by position order of the slice: the
+    // sort is stable.
+    near.sort_by(|a, b| a.0.total_cmp(&b.0));
+    near.truncate(MAX_DETOUR_SHEEP);
+    w.obstacles
+        .iter()
+        .filter(|o| o.radius > 0.0)
+        .map(|o| Circle::new(o.center, o.radius + clearance))
+        .chain(near.into_iter().map(|(_, s)| Circle::new(s, disc)))
+        .collect()
 }
 
 /// Any policy with its moves steered by a [`Navigator`] per dog: how the reactive policies

@@ -15,6 +15,17 @@ use shepherd_geom::math::Vec2;
 /// runs of Table 2 were of that kind (crate README, "Going round"). Repulsion from the dog is
 /// a unit vector within `r_s` whatever the distance, so a close circle (the herd radius plus a
 /// margin) disturbs the flock no more than a wide one, and is shorter.
+/// Whether `target` is more than 90° round the flock from `dog`, seen from `gcm` (the test of
+/// [`around_flock`]); `false` for a dog or target on the GCM.
+pub(crate) fn beyond_flock(dog: Vec2, target: Vec2, gcm: Vec2) -> bool {
+    let from = dog - gcm;
+    let to = target - gcm;
+    if from.length_squared() == 0.0 || to.length_squared() == 0.0 {
+        return false;
+    }
+    from.perp_dot(to).atan2(from.dot(to)).abs() > std::f64::consts::FRAC_PI_2
+}
+
 pub(crate) fn around_flock(dog: Vec2, target: Vec2, gcm: Vec2, radius: f64, turn: f64) -> Vec2 {
     let from = dog - gcm;
     let to = target - gcm;

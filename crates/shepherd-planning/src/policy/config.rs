@@ -173,6 +173,15 @@ pub struct Unswdst1Config {
     /// cohesive flock breathes around `f(N)` (measured on the authors' model, whose `f(N)` is
     /// about the flock's own size; see the README, "Stage-2 collecting"). Range `[1, 1e6]`.
     pub stage2_collect_factor: f64,
+    /// Stage 2: follow the exact shortest path for the flock (radius halved up to twice where
+    /// no way is wide enough) instead of the DE's when the DE's is infeasible or longer than
+    /// this many times it (1.2). `None` (in Rust; a scenario cannot write it, a very large
+    /// factor such as `1e6` has the same effect for feasible plans): the DE's path, as the
+    /// paper. On the paper's layouts the DE is within 3 % of the exact path, so 1.2 rarely
+    /// fires; among dense obstacles its three way-points find no way, or a long one. Range
+    /// `[1, 1e6]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stage2_exact_fallback: Option<f64>,
     /// How every move goes through the field (the `[planner.navigation]` table): routed round
     /// the obstacles, with a stall detector that triggers a replan and an escape from the stop
     /// rule (default: [`NavigationConfig::robust`]; [`NavigationConfig::published`] turns
@@ -215,6 +224,7 @@ impl Default for Unswdst1Config {
             stage2_go_around: true,
             stage2_shrink_replan: 0.75,
             stage2_collect_factor: 1.0,
+            stage2_exact_fallback: Some(1.2),
             navigation: NavigationConfig::robust(),
         }
     }
@@ -431,6 +441,11 @@ impl Unswdst1Config {
         }
         if !(0.0..1.0).contains(&self.stage2_shrink_replan) {
             return Err(invalid("stage2_shrink_replan", "must be in [0, 1)"));
+        }
+        if let Some(f) = self.stage2_exact_fallback {
+            if !(1.0..=max).contains(&f) {
+                return Err(invalid("stage2_exact_fallback", "must be in [1, 1e6]"));
+            }
         }
         if !(1.0..=max).contains(&self.stage2_collect_factor) {
             return Err(invalid("stage2_collect_factor", "must be in [1, 1e6]"));

@@ -9,7 +9,7 @@ pub use config::{PolicyError, ResolvedSettings, Stage1Pace, Unswdst1Config};
 pub use driving::{place_driving_point, DrivingPointRule};
 
 use crate::bounds::FieldBounds;
-use crate::navigate::{routed_collecting_point, NavigationStats, Navigator};
+use crate::navigate::{route_step, routed_collecting_point, NavigationStats, Navigator, RouteStep};
 use crate::planner::{plan_stage1, plan_stage2, PlanReport, PlannerConfig};
 use rand::Rng;
 use shepherd_de::{feasibility_cmp, Evaluation};
@@ -52,6 +52,9 @@ pub struct PolicyPlan {
     pub seed: u64,
     /// The DE's result: way-points, sampled path, length, violation.
     pub report: PlanReport,
+    /// Stage 2: the policy follows the exact shortest path instead of the DE's, which was
+    /// infeasible or longer than [`Unswdst1Config::stage2_exact_fallback`] times it.
+    pub followed_exact: bool,
 }
 
 impl PolicyPlan {
@@ -85,9 +88,12 @@ pub struct Unswdst1Stats {
     pub stage2_plans: u64,
     /// Stage-1 DE runs whose best path was infeasible.
     pub stage1_infeasible: u64,
-    /// Stage-2 DE runs whose best path was infeasible (the policy follows it anyway: it is the
-    /// least-violation path the DE found).
+    /// Stage-2 DE runs whose best path was infeasible (the policy follows it anyway, unless
+    /// the exact fallback has a path: it is the least-violation path the DE found).
     pub stage2_infeasible: u64,
+    /// Stage-2 plans where the policy followed the exact shortest path instead of the DE's
+    /// ([`Unswdst1Config::stage2_exact_fallback`]).
+    pub stage2_exact_paths: u64,
     /// Stage-1 replans because some sheep came within the safety radius of the path's end.
     pub replan_end_invalid: u64,
     /// Stage-1 replans because some sheep came within `safety_radius − path_slack` of the
@@ -198,6 +204,24 @@ impl Tracked {
         let t = if c1 > c0 { (s - c0) / (c1 - c0) } else { 0.0 };
         Some(self.samples[j - 1].lerp(self.samples[j], t))
     }
+}
+
+/// The shortest path for a flock of radius `r` from `gcm` to `goal` round `obstacles`
+/// ([`exact_shortest_path`](crate::exact_shortest_path)); where no way is `r` wide, the radius
+/// is halved (twice) so the flock may squeeze through (drawing together as it is driven).
+/// `None` if no way is even `r/4` wide, or on invalid input.
+fn exact_flock_path(
+    gcm: Vec2,
+    goal: Vec2,
+    obstacles: &[Circle],
+    r: f64,
+) -> Option<crate::ExactPath> {
+    if obstacles.len() > crate::MAX_EXACT_CIRCLES {
+        return None;
+    }
+    [r, 0.5 * r, 0.25 * r]
+        .into_iter()
+        .find_map(|c| crate::exact_shortest_path(gcm, goal, obstacles, c).ok())
 }
 
 /// A plan's result as the DE's evaluation, for the feasibility order.
@@ -603,6 +627,7 @@ impl Unswdst1Policy {
             let feasible = report.is_feasible();
             let samples = report.samples.clone();
             self.last_stage1 = Some(PolicyPlan {
+                followed_exact: false,
                 stage: PlanStage::Stage1,
                 step: w.step,
                 start: dog,
@@ -664,8 +689,19 @@ impl Unswdst1Policy {
         if !report.is_feasible() {
             self.stats.stage2_infeasible += 1;
         }
-        let samples = report.samples.clone();
+        let mut samples = report.samples.clone();
+        let mut followed_exact = false;
+        if let Some(ratio) = self.config.stage2_exact_fallback {
+            if let Some(exact) = exact_flock_path(w.gcm, goal, &obstacles, r) {
+                if !report.is_feasible() || report.length > ratio * exact.length {
+                    samples = exact.polyline(w.params.dog_step.max(1e-3));
+                    followed_exact = true;
+                    self.stats.stage2_exact_paths += 1;
+                }
+            }
+        }
         self.last_stage2 = Some(PolicyPlan {
+            followed_exact,
             stage: PlanStage::Stage2,
             step: w.step,
             start: w.gcm,
@@ -688,16 +724,18 @@ impl Unswdst1Policy {
             let i = p.advance(w.gcm);
             self.stage2_trigger(w, radii, p, i)
         });
-        if path.is_some() && trigger.is_none() && std::mem::take(&mut self.stalled) {
+        let stalled = std::mem::take(&mut self.stalled);
+        if path.is_some() && trigger.is_none() && stalled {
             trigger = Some(Trigger::Stalled);
         }
         // Replans wait until the flock is clear of the obstacles by the wanted radius: a plan
         // from a GCM near an obstacle must use a smaller radius, and may thread a gap the
-        // flock cannot pass.
+        // flock cannot pass. A stalled dog does not wait: a flock pinned near an obstacle
+        // would never be clear of it.
         let allowed = self
             .last_stage2_attempt
             .is_none_or(|t| w.step - t >= self.config.stage2_replan_interval)
-            && (path.is_none() || r >= wanted);
+            && (path.is_none() || r >= wanted || stalled);
         if (path.is_none() || trigger.is_some()) && allowed {
             match trigger {
                 Some(Trigger::Stray) => self.stats.replan_stray += 1,
@@ -739,11 +777,30 @@ impl Unswdst1Policy {
             return DogCommand::go(target, mode);
         }
         let radius = flock_spread(w.sheep, w.gcm).min(w.herd_radius()) + 3.0 * r_a;
+        let dog = w.dogs[0];
+        let nav = &self.config.navigation;
+        if nav.route && around::beyond_flock(dog, target, w.gcm) {
+            // Round the flock and the obstacles together: the circle round the flock alone
+            // can run into an obstacle, where the dog, stepping a little further round each
+            // step, sits in the obstacle's repulsion (measured: 700 steps on a dense layout).
+            // Where the flock's circle and the grown obstacles close every way, the plain
+            // obstacles; where those do too, through the flock (the navigator still routes
+            // that move round the obstacles).
+            let clearance = nav.clearance_for(w.params);
+            let flock = Circle::new(w.gcm, radius);
+            for c in [clearance, 0.0] {
+                let mut circles = inflate(w.obstacles, c);
+                circles.push(flock);
+                match route_step(dog, target, &circles, 0.0, w.params.dog_step) {
+                    RouteStep::Around { next, .. } => return DogCommand::go(next, mode),
+                    RouteStep::Direct => return DogCommand::go(target, mode),
+                    RouteStep::Blocked => {}
+                }
+            }
+            return DogCommand::go(target, mode);
+        }
         let turn = 2.0 * w.params.dog_step / radius;
-        DogCommand::go(
-            around::around_flock(w.dogs[0], target, w.gcm, radius, turn),
-            mode,
-        )
+        DogCommand::go(around::around_flock(dog, target, w.gcm, radius, turn), mode)
     }
 }
 
