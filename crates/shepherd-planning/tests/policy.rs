@@ -13,8 +13,8 @@ use shepherd_flock::{
     Simulation, SuccessCriterion, Vec2, WorldView,
 };
 use shepherd_planning::{
-    place_driving_point, DrivingPointRule, FieldBounds, InitialPaths, PlanStage, PolicyError,
-    Stage1Pace, Unswdst1Config, Unswdst1Policy,
+    place_driving_point, DrivingPointRule, FieldBounds, InitialPaths, NavigationConfig, PlanStage,
+    PolicyError, Stage1Pace, Unswdst1Config, Unswdst1Policy,
 };
 
 const FIELD: FieldBounds = layouts::FIELD;
@@ -497,7 +497,11 @@ fn stage2_collects_a_stray_sheep() {
 
 #[test]
 fn stage2_goes_round_a_flock_it_is_in_front_of() {
-    let (mut p, mut w, mut rng) = in_stage2();
+    // Without routing (the navigation as published): on the circle round the GCM.
+    let (mut p, mut w, mut rng) = in_stage2_with(Unswdst1Config {
+        navigation: NavigationConfig::published(),
+        ..Unswdst1Config::default()
+    });
     // Put the dog between the flock and the goal: its driving point is on the far side.
     let g = gcm(&w.sheep);
     w.dogs[0] = g - Vec2::new(20.0, 15.0);
@@ -511,6 +515,22 @@ fn stage2_goes_round_a_flock_it_is_in_front_of() {
     let from = w.dogs[0] - g;
     let turned = from.perp_dot(t - g).atan2(from.dot(t - g)).abs();
     assert!((turned - 3.0 / radius).abs() < 1e-9, "{turned}");
+    // With routing (the default): δ_s along the shortest way round that circle, i.e. along
+    // its tangent from the dog (25 from the GCM), never into it.
+    let (mut r, mut w3, mut rng3) = in_stage2();
+    w3.dogs[0] = g - Vec2::new(20.0, 15.0);
+    w3.step = 2;
+    let t = r.decide(&w3.view(), 0, &mut rng3).target.unwrap();
+    assert!((t.distance(w3.dogs[0]) - 1.5).abs() < 1e-9, "{t:?}");
+    let tangent = (25.0f64.powi(2) - radius * radius).sqrt();
+    let along = (t - w3.dogs[0]).normalize();
+    let to_g = g - w3.dogs[0];
+    // The angle between the move and the line to the GCM is the tangent's, asin(radius/25).
+    let angle = along.perp_dot(to_g).atan2(along.dot(to_g)).abs();
+    assert!(
+        (angle - (radius / 25.0).asin()).abs() < 1e-6,
+        "{angle} vs tangent {tangent}"
+    );
     // Straight through with the option off.
     let (mut q, mut w2, mut rng2) = in_stage2_with(Unswdst1Config {
         stage2_go_around: false,
