@@ -3,10 +3,10 @@
 //! the `trace_run` example (a diagnostic, not part of the API):
 //!
 //! ```sh
-//! cargo run -p shepherd-experiments --example robustness_layout -- INDEX [N] [POLICY] [BASE_SEED] > layout.toml
+//! cargo run -p shepherd-experiments --example robustness_layout -- INDEX [N] [POLICY] [BASE_SEED] [MODEL] > layout.toml
 //! ```
 //!
-//! Defaults: N = 20, POLICY = unswdst1, BASE_SEED = the suite's default (16), Strömbom's model.
+//! Defaults: N = 20, POLICY = unswdst1, BASE_SEED = the suite's default (16), MODEL = strombom.
 
 use shepherd_experiments::robustness::{
     base_scenario, layout_scenario, random_layout, suite_run_seed, SuiteEntry, DEFAULT_BASE_SEED,
@@ -16,7 +16,7 @@ use shepherd_flock::ModelKind;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: robustness_layout INDEX [N] [POLICY] [BASE_SEED]";
+    let usage = "usage: robustness_layout INDEX [N] [POLICY] [BASE_SEED] [strombom|authors]";
     let index: usize = args.first().ok_or(usage)?.parse()?;
     let n: usize = args.get(1).map_or(Ok(20), |a| a.parse())?;
     let policy = match args.get(2).map_or("unswdst1", String::as_str) {
@@ -27,7 +27,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let base_seed: u64 = args.get(3).map_or(Ok(DEFAULT_BASE_SEED), |a| a.parse())?;
     let layout = random_layout(base_seed, index);
-    let base = base_scenario(ModelKind::Strombom)?;
+    let model = match args.get(4).map_or("strombom", String::as_str) {
+        "strombom" => ModelKind::Strombom,
+        "authors" => ModelKind::Authors,
+        other => return Err(format!("unknown model {other}; {usage}").into()),
+    };
+    let base = base_scenario(model)?;
     let scenario = layout_scenario(&base, &layout, n, &SuiteEntry::policy(policy), 5)?;
     let seeds: Vec<String> = (0..5)
         .map(|s| suite_run_seed(base_seed, index, n, s).to_string())

@@ -39,8 +39,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .map(|q| format!("({:.0}, {:.0})", q.x, q.y))
                     .collect();
                 println!(
-                    "  plan@{}: ({:.1}, {:.1}) → goal, R {:.1}, length {:.1}, feasible {}, way-points {}",
-                    p.step, p.start.x, p.start.y, p.radius, p.length(), p.is_feasible(), w.join(" ")
+                    "  plan@{}: ({:.1}, {:.1}) → goal, R {:.1}, length {:.1}, feasible {}, way-points {}{}",
+                    p.step, p.start.x, p.start.y, p.radius, p.length(), p.is_feasible(), w.join(" "),
+                    if p.followed_exact { " (followed the exact path instead)" } else { "" }
                 );
             }
         }

@@ -114,7 +114,7 @@ pub fn suite_markdown(report: &SuiteReport) -> String {
          Table 2's scene (goal (0, 0) radius {}, success = every sheep in it, step cap \
          630 + 20 N, dog from (0, 0), flock spawned in [60, 100]²) with the obstacles of \
          `shepherd_experiments::robustness::random_layout`. Stall: the longest run of \
-         consecutive steps in which the dog stayed within 2·δ_s of where it was; stop hold: \
+         consecutive steps in which the dog stayed within 5·δ_s of where it was; stop hold: \
          the longest run of steps in which the stop rule held it.\n",
         sp.layouts,
         sp.base_seed,

@@ -5,9 +5,10 @@
 //! metric follows a moving anchor: the anchor is the dog's position at some step `a`; at each
 //! later frame `t`, if the dog is more than `D` from the anchor the anchor moves there
 //! (`anchor := p_t`, `a := t`); the stall is `t − a`, and the run's longest stall is its
-//! maximum. With `D = 2·δ_s` ([`StallMeter::for_model`]) a dog walking at any speed above
-//! a third of its step moves the anchor every few steps, and a dog jittering in place (noise,
-//! a two-step oscillation) does not.
+//! maximum. With `D = 5·δ_s` ([`StallMeter::for_model`]) a dog that makes headway at a tenth
+//! of its step moves the anchor within 50 steps, and a dog jittering in place (noise, a
+//! two-step oscillation) or shuttling a few steps back and forth (backing off from a sheep
+//! and walking back into it) does not.
 //!
 //! The meter also reports the longest run of consecutive frames in which the stop rule held
 //! the dog (`Frame::stopped`): a long stall with a long hold is the stop rule's doing, one
@@ -49,10 +50,10 @@ impl StallMeter {
         }
     }
 
-    /// A meter with `D = 2·dog_step` of the model (3 with Strömbom's parameters, 4 with the
-    /// authors').
+    /// A meter with `D = 5·dog_step` of the model (7.5 with Strömbom's parameters, 10 with
+    /// the authors').
     pub fn for_model(params: &ModelParams) -> Self {
-        Self::new(2.0 * params.dog_step)
+        Self::new(5.0 * params.dog_step)
     }
 
     /// The disc's radius `D`.
@@ -175,7 +176,7 @@ mod tests {
     fn no_frames_or_no_dog_measures_nothing() {
         assert_eq!(measure(3.0, &[]), StallReport::default());
         let mut m = StallMeter::for_model(&ModelParams::default());
-        assert!((m.radius() - 3.0).abs() < 1e-12);
+        assert!((m.radius() - 7.5).abs() < 1e-12);
         m.record(&Frame {
             step: 5,
             sheep: &[],

@@ -7,6 +7,7 @@
 
 mod route;
 
+pub(crate) use route::grown;
 pub use route::{route_step, RouteStep};
 
 use serde::{Deserialize, Serialize};

@@ -57,7 +57,7 @@ pub(crate) fn outside_obstacles(p: Vec2, obstacles: &[Circle]) -> Option<Vec2> {
 /// The obstacles grown by `clearance`, each growth cut back so that neither `from` nor `to`
 /// is inside (a dog already within the clearance of an obstacle, or a target close to one,
 /// still gets a route: the cut circle passes just inside the end point).
-fn grown(obstacles: &[Circle], clearance: f64, from: Vec2, to: Vec2) -> Vec<Circle> {
+pub(crate) fn grown(obstacles: &[Circle], clearance: f64, from: Vec2, to: Vec2) -> Vec<Circle> {
     obstacles
         .iter()
         .filter(|o| o.radius > 0.0)

@@ -136,6 +136,9 @@ struct Tracked {
     progress: usize,
     /// The next sample to step onto under [`Stage1Pace::OneSamplePerStep`].
     paced: usize,
+    /// Under [`Stage1Pace::OneSamplePerStep`] after a replan: the arc length stepped per step
+    /// (the first plan's mean sample spacing), and how far along the dog is.
+    arc_pace: Option<(f64, f64)>,
 }
 
 impl Tracked {
@@ -152,11 +155,17 @@ impl Tracked {
             cum,
             progress: 0,
             paced: 1,
+            arc_pace: None,
         }
     }
 
     /// The next sample of the one-sample-per-step pace (the end once there), and moves on.
     fn next_paced(&mut self) -> Vec2 {
+        if let Some((step, at)) = self.arc_pace {
+            let at = at + step;
+            self.arc_pace = Some((step, at));
+            return self.point_at_arc(at).unwrap_or_else(|| self.end());
+        }
         let k = self.paced.min(self.samples.len() - 1);
         self.paced = k + 1;
         self.samples[k]
@@ -206,22 +215,27 @@ impl Tracked {
     }
 }
 
-/// The shortest path for a flock of radius `r` from `gcm` to `goal` round `obstacles`
-/// ([`exact_shortest_path`](crate::exact_shortest_path)); where no way is `r` wide, the radius
-/// is halved (twice) so the flock may squeeze through (drawing together as it is driven).
-/// `None` if no way is even `r/4` wide, or on invalid input.
+/// The shortest path for the flock from `gcm` to `goal` round `obstacles`
+/// ([`exact_shortest_path`](crate::exact_shortest_path)), keeping the wanted flock radius
+/// `wanted` clear of every obstacle except where an end is closer (that growth is cut back to
+/// just inside the end, so a flock pinned in a gap is led out of it the short way); if no way
+/// is that wide, with the capped radius `r` the DE plans with. `None` if neither has a way
+/// (a narrower way is not tried: sheep are pushed back from any gap narrower than twice the
+/// obstacles' repulsion range, so squeezing the flock into one pins it there — measured).
 fn exact_flock_path(
     gcm: Vec2,
     goal: Vec2,
     obstacles: &[Circle],
+    wanted: f64,
     r: f64,
 ) -> Option<crate::ExactPath> {
     if obstacles.len() > crate::MAX_EXACT_CIRCLES {
         return None;
     }
-    [r, 0.5 * r, 0.25 * r]
-        .into_iter()
-        .find_map(|c| crate::exact_shortest_path(gcm, goal, obstacles, c).ok())
+    let circles = crate::navigate::grown(obstacles, wanted, gcm, goal);
+    crate::exact_shortest_path(gcm, goal, &circles, 0.0)
+        .or_else(|_| crate::exact_shortest_path(gcm, goal, obstacles, r))
+        .ok()
 }
 
 /// A plan's result as the DE's evaluation, for the feasibility order.
@@ -312,6 +326,9 @@ pub struct Unswdst1Policy {
     /// The step at which stage 1 gives up ([`Unswdst1Config::stage1_timeout_factor`]), set
     /// by its first feasible plan.
     stage1_deadline: Option<u64>,
+    /// The first feasible stage-1 plan's mean sample spacing: the pace of later plans under
+    /// [`Stage1Pace::OneSamplePerStep`].
+    stage1_spacing: Option<f64>,
 }
 
 /// The box `b` grown to contain `p`.
@@ -404,6 +421,7 @@ impl Unswdst1Policy {
             stats: Unswdst1Stats::default(),
             stalled: false,
             stage1_deadline: None,
+            stage1_spacing: None,
         }
     }
 
@@ -639,7 +657,17 @@ impl Unswdst1Policy {
                 report,
             });
             if feasible {
-                let path = Tracked::new(samples);
+                let mut path = Tracked::new(samples);
+                let length = path.cum[path.cum.len() - 1];
+                match self.stage1_spacing {
+                    // A replan keeps the dog's pace: stepping one of a short path's P samples
+                    // per step would crawl (≈ 0.25 per step measured after a replan 25 from
+                    // the driving point).
+                    Some(spacing) => path.arc_pace = Some((spacing, 0.0)),
+                    None => {
+                        self.stage1_spacing = Some(length / (path.samples.len() - 1) as f64);
+                    }
+                }
                 let factor = self.config.stage1_timeout_factor;
                 if self.stage1_deadline.is_none() && factor > 0.0 {
                     let need = path.cum[path.cum.len() - 1] / w.params.dog_step.max(1e-9);
@@ -676,8 +704,20 @@ impl Unswdst1Policy {
         blocked.then_some(Trigger::Infeasible)
     }
 
-    /// A stage-2 plan from the GCM with flock radius `r`, or `None` on a plan error.
-    fn make_stage2(&mut self, w: &WorldView<'_>, r: f64, rng: &mut ChaCha8Rng) -> Option<Tracked> {
+    /// A stage-2 plan from the GCM, or `None` on a plan error.
+    ///
+    /// `(wanted, r)`: the flock radii ([`stage2_flock_radii`](Self::stage2_flock_radii)); the
+    /// DE plans with `r`. With [`Unswdst1Config::stage2_exact_fallback`] set, the exact path
+    /// (`exact_flock_path`) replaces the DE's when the DE's is infeasible or longer than the
+    /// factor times it, and always when `stalled` (a fresh DE plan from a flock pinned in a
+    /// gap threads the same gap).
+    fn make_stage2(
+        &mut self,
+        w: &WorldView<'_>,
+        (wanted, r): (f64, f64),
+        stalled: bool,
+        rng: &mut ChaCha8Rng,
+    ) -> Option<Tracked> {
         let goal = w.goal.region.center;
         let bounds = including(including(self.bounds, w.gcm), goal);
         let obstacles = inflate(w.obstacles, 0.0);
@@ -692,8 +732,10 @@ impl Unswdst1Policy {
         let mut samples = report.samples.clone();
         let mut followed_exact = false;
         if let Some(ratio) = self.config.stage2_exact_fallback {
-            if let Some(exact) = exact_flock_path(w.gcm, goal, &obstacles, r) {
-                if !report.is_feasible() || report.length > ratio * exact.length {
+            if let Some(exact) =
+                exact_flock_path(w.gcm, goal, &obstacles, if stalled { wanted } else { r }, r)
+            {
+                if stalled || !report.is_feasible() || report.length > ratio * exact.length {
                     samples = exact.polyline(w.params.dog_step.max(1e-3));
                     followed_exact = true;
                     self.stats.stage2_exact_paths += 1;
@@ -745,7 +787,7 @@ impl Unswdst1Policy {
                 _ => {}
             }
             self.last_stage2_attempt = Some(w.step);
-            if let Some(p) = self.make_stage2(w, r, rng) {
+            if let Some(p) = self.make_stage2(w, radii, stalled, rng) {
                 path = Some(p);
                 self.stage2_radius = r;
             }
