@@ -129,9 +129,9 @@ enum Command {
 /// `robustness --size`.
 #[derive(Clone, Copy, ValueEnum)]
 enum SizeArg {
-    /// 5 layouts × 2 seeds × N = 20, every policy (30 runs).
+    /// 5 layouts × 2 seeds × N = 20, every policy (50 runs).
     Ci,
-    /// 50 layouts × 5 seeds × N = 20 and 80, every policy (1 500 runs).
+    /// 50 layouts × 5 seeds × N = 20 and 80, every policy (2 500 runs).
     Full,
 }
 
@@ -144,6 +144,10 @@ enum PolicyArg {
     Unswdst,
     /// UNSWDST with the two-stage DE planner.
     Unswdst1,
+    /// Strömbom's policy with navigation (routed moves, the stop-rule escape).
+    StrombomNav,
+    /// UNSWDST with navigation.
+    UnswdstNav,
 }
 
 /// `robustness --model`.
@@ -290,12 +294,12 @@ fn dispatch(cli: Cli) -> Result<()> {
             if let Some(p) = policies {
                 spec.entries = p
                     .into_iter()
-                    .map(|p| {
-                        SuiteEntry::policy(match p {
-                            PolicyArg::Strombom => PolicyKind::Strombom,
-                            PolicyArg::Unswdst => PolicyKind::Unswdst,
-                            PolicyArg::Unswdst1 => PolicyKind::Unswdst1,
-                        })
+                    .map(|p| match p {
+                        PolicyArg::Strombom => SuiteEntry::policy(PolicyKind::Strombom),
+                        PolicyArg::Unswdst => SuiteEntry::policy(PolicyKind::Unswdst),
+                        PolicyArg::Unswdst1 => SuiteEntry::policy(PolicyKind::Unswdst1),
+                        PolicyArg::StrombomNav => SuiteEntry::navigated(PolicyKind::Strombom),
+                        PolicyArg::UnswdstNav => SuiteEntry::navigated(PolicyKind::Unswdst),
                     })
                     .collect();
             }

@@ -8,6 +8,7 @@ use crate::builtin::{table2_for, PaperModel};
 use crate::{run_seed, run_with_seed, PolicyKind, RunError, Scenario, ScenarioError, MAX_SHEEP};
 use rayon::prelude::*;
 use shepherd_flock::ModelKind;
+use shepherd_planning::NavigationConfig;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 
@@ -43,6 +44,15 @@ impl SuiteEntry {
             policy,
             patch: None,
         }
+    }
+
+    /// A reactive policy with the navigation UNSWDST1 uses (a `[navigation]` section with
+    /// [`NavigationConfig::robust`]: moves routed round the obstacles, the stop-rule escape),
+    /// labelled `"<policy>+nav"`: the option issue 16 offers the reactive policies.
+    pub fn navigated(policy: PolicyKind) -> Self {
+        Self::variant(format!("{}+nav", policy.as_str()), policy, |s| {
+            s.navigation = Some(NavigationConfig::robust());
+        })
     }
 
     /// A variant: `policy` with `patch` applied to each of its scenarios.
@@ -89,20 +99,24 @@ pub struct SuiteSpec {
 
 impl SuiteSpec {
     /// The full suite of the issue: 50 layouts × 5 seeds × N = 20 and 80, Strömbom, UNSWDST
-    /// and UNSWDST1, Strömbom's model (1 500 runs).
+    /// and UNSWDST1, and Strömbom's and UNSWDST with navigation ([`SuiteEntry::navigated`]),
+    /// Strömbom's model (2 500 runs).
     pub fn full() -> Self {
         Self {
             layouts: 50,
             seeds: 5,
             ns: vec![20, 80],
-            entries: Self::all_policies(),
+            entries: Self::all_policies()
+                .into_iter()
+                .chain([PolicyKind::Strombom, PolicyKind::Unswdst].map(SuiteEntry::navigated))
+                .collect(),
             model: ModelKind::Strombom,
             base_seed: DEFAULT_BASE_SEED,
         }
     }
 
     /// The size CI runs: 5 layouts (one of each class) × 2 seeds × N = 20, every policy
-    /// (30 runs).
+    /// (50 runs).
     pub fn ci() -> Self {
         Self {
             layouts: 5,

@@ -148,20 +148,21 @@ fn assert_totals_are_the_rows_sums(r: &SuiteReport) {
     }
 }
 
-/// The CI size: 5 layouts (every class) × 2 seeds × N = 20 × the three policies.
+/// The CI size: 5 layouts (every class) × 2 seeds × N = 20 × the five entries (the three
+/// policies and the two reactive ones with navigation).
 #[test]
 fn robustness_ci_suite_has_the_reports_shape() {
     let spec = SuiteSpec::ci();
     let calls = std::sync::atomic::AtomicUsize::new(0);
     let r = run_suite(&spec, |done, total| {
-        assert!(done >= 1 && done <= total && total == 30);
+        assert!(done >= 1 && done <= total && total == 50);
         calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     })
     .unwrap();
-    assert_eq!(calls.into_inner(), 30);
-    assert_eq!(r.runs.len(), 30);
-    assert_eq!(r.rows.len(), 5 * 3);
-    assert_eq!(r.totals.len(), 3);
+    assert_eq!(calls.into_inner(), 50);
+    assert_eq!(r.runs.len(), 50);
+    assert_eq!(r.rows.len(), 5 * 5);
+    assert_eq!(r.totals.len(), 5);
     assert_eq!(r.layouts.len(), 5);
     for class in LayoutClass::ALL {
         assert!(r.layouts.iter().any(|l| l.class == class));
@@ -169,8 +170,8 @@ fn robustness_ci_suite_has_the_reports_shape() {
     assert_totals_are_the_rows_sums(&r);
     // Rows in (layout, N, entry) order, runs in (layout, N, entry, seed) order.
     for (i, row) in r.rows.iter().enumerate() {
-        assert_eq!(row.layout, i / 3);
-        assert_eq!(row.entry, spec.entries[i % 3].label);
+        assert_eq!(row.layout, i / 5);
+        assert_eq!(row.entry, spec.entries[i % 5].label);
         let runs = &r.runs[2 * i..2 * i + 2];
         assert!(runs
             .iter()
@@ -190,7 +191,7 @@ fn robustness_ci_suite_has_the_reports_shape() {
     assert!(summary < md.find("## Per layout").unwrap());
     assert!(md.contains("| unswdst1 | 20 |"), "{md}");
     let per_layout = &md[md.find("## Per layout").unwrap()..];
-    assert_eq!(per_layout.matches("| 04-mixed |").count(), 3);
+    assert_eq!(per_layout.matches("| 04-mixed |").count(), 5);
     assert!(md.contains("## Acceptance"));
     // The JSON reads back (floats up to serde_json's parsing, which may differ in the last
     // bit).
@@ -281,5 +282,5 @@ fn robustness_bad_specs_are_errors() {
         let e = run_suite(&spec, |_, _| {}).unwrap_err();
         assert!(matches!(e, SuiteError::Spec(_)), "{e}");
     }
-    assert_eq!(SuiteSpec::full().total_runs(), 1500);
+    assert_eq!(SuiteSpec::full().total_runs(), 2500);
 }
