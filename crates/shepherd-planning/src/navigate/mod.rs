@@ -127,7 +127,9 @@ pub struct NavigationStats {
     pub longest_stall: u64,
 }
 
-/// The per-dog state of navigation: see the [module docs](self) and [`NavigationConfig`].
+/// The per-dog state of navigation: a policy decides *where* the dog should go, and
+/// [`steer`](Self::steer) turns that into this step's move (routed round the obstacles, or an
+/// escape from the stop rule). Settings: [`NavigationConfig`].
 #[derive(Debug, Clone)]
 pub struct Navigator {
     config: NavigationConfig,
