@@ -480,5 +480,111 @@ mod tests {
         assert!((c.clearance_for(&p) - 2.0).abs() < 1e-12);
         let published = NavigationConfig::published();
         assert!(!published.route && !published.escape);
+        // detour_steps may be 0 (no detour) and up to MAX_STEPS.
+        let max = NavigationConfig::MAX_STEPS;
+        assert!(NavigationConfig {
+            detour_steps: 0,
+            ..r()
+        }
+        .validate()
+        .is_ok());
+        assert!(NavigationConfig {
+            detour_steps: max,
+            ..r()
+        }
+        .validate()
+        .is_ok());
+        assert_eq!(
+            bad(NavigationConfig {
+                detour_steps: max + 1,
+                ..r()
+            }),
+            "detour_steps"
+        );
+    }
+
+    #[test]
+    fn a_navigator_keeps_its_settings_and_reset_forgets_the_run() {
+        let config = NavigationConfig {
+            escape_after: 3,
+            ..NavigationConfig::robust()
+        };
+        let mut nav = Navigator::new(config.clone());
+        assert_eq!(nav.config(), &config);
+        // A dog held by the stop rule (a sheep 1 away) that wants to move: an escape on the
+        // third held step, then the detour.
+        let sheep = [Vec2::new(1.0, 0.0)];
+        let params = ModelParams::default();
+        let goal = Goal {
+            region: Circle::new(Vec2::new(100.0, 0.0), 1.0),
+            criterion: SuccessCriterion::AllSheep,
+            max_steps: 10,
+        };
+        let w = WorldView {
+            sheep: &sheep,
+            sheep_headings: &[],
+            dogs: &[Vec2::ZERO],
+            goal: &goal,
+            obstacles: &[],
+            field: &Field::Open,
+            params: &params,
+            step: 0,
+            gcm: sheep[0],
+        };
+        let go = DogCommand::go(Vec2::new(10.0, 0.0), shepherd_flock::DogMode::Collecting);
+        for step in 0..3 {
+            let cmd = nav.steer(&WorldView { step, ..w }, 0, go);
+            assert_eq!(cmd.ignore_stop_rule, step == 2, "step {step}");
+        }
+        assert_eq!(nav.stats().escapes, 1);
+        assert!(nav.is_detouring());
+        // The escape lasts escape_steps (4) steps in all, held or not.
+        for step in 3..6 {
+            assert!(nav.steer(&WorldView { step, ..w }, 0, go).ignore_stop_rule);
+        }
+        // Then the stop rule counts again from zero: held on step 6, no escape.
+        assert!(
+            !nav.steer(&WorldView { step: 6, ..w }, 0, go)
+                .ignore_stop_rule
+        );
+        // Away from the sheep the detour runs out after detour_steps (40) decisions in all
+        // (one was spent on step 6).
+        let free = [Vec2::new(0.0, 50.0)];
+        for step in 7..46 {
+            assert!(nav.is_detouring(), "step {step}");
+            let _ = nav.steer(
+                &WorldView {
+                    step,
+                    dogs: &free,
+                    ..w
+                },
+                0,
+                go,
+            );
+        }
+        assert!(!nav.is_detouring());
+        // The dog has not moved since step 7 while told to: a stall every stall_steps (25),
+        // on steps 32 and 57, each reported once.
+        assert_eq!(nav.stats().stalls, 1);
+        assert!(nav.take_stall());
+        assert!(!nav.take_stall());
+        for step in 46..=57 {
+            let _ = nav.steer(
+                &WorldView {
+                    step,
+                    dogs: &free,
+                    ..w
+                },
+                0,
+                go,
+            );
+        }
+        assert_eq!(nav.stats().stalls, 2);
+        assert_eq!(nav.stats().longest_stall, 50);
+        assert!(nav.take_stall());
+        nav.reset();
+        assert_eq!(nav.stats(), &NavigationStats::default());
+        assert!(!nav.is_detouring() && !nav.take_stall());
+        assert_eq!(nav.config(), &config);
     }
 }
