@@ -384,6 +384,36 @@ mod tests {
     use shepherd_flock::{Field, Goal, SuccessCriterion};
     use shepherd_geom::Circle;
 
+    /// A goal far from everything (the navigator never looks at it).
+    fn far_goal() -> Goal {
+        Goal {
+            region: Circle::new(Vec2::new(1000.0, 1000.0), 1.0),
+            criterion: SuccessCriterion::AllSheep,
+            max_steps: 10,
+        }
+    }
+
+    /// The world of `sheep`, `dogs` and `obstacles` at step 0, in an open field.
+    fn view<'a>(
+        sheep: &'a [Vec2],
+        dogs: &'a [Vec2],
+        obstacles: &'a [Circle],
+        params: &'a ModelParams,
+        goal: &'a Goal,
+    ) -> WorldView<'a> {
+        WorldView {
+            sheep,
+            sheep_headings: &[],
+            dogs,
+            goal,
+            obstacles,
+            field: &Field::Open,
+            params,
+            step: 0,
+            gcm: shepherd_flock::gcm(sheep),
+        }
+    }
+
     #[test]
     fn a_sheep_behind_a_narrow_gap_is_collected_round_the_obstacles() {
         // Two obstacles 4 apart edge to edge between the sheep (south) and the flock (north).
@@ -393,23 +423,9 @@ mod tests {
         ];
         let mut sheep = vec![Vec2::new(0.0, -12.0)];
         sheep.extend((0..9).map(|i| Vec2::new(f64::from(i % 3), 60.0 + f64::from(i / 3))));
-        let params = ModelParams::default();
-        let goal = Goal {
-            region: Circle::new(Vec2::new(0.0, 200.0), 10.0),
-            criterion: SuccessCriterion::AllSheep,
-            max_steps: 10,
-        };
-        let w = WorldView {
-            sheep: &sheep,
-            sheep_headings: &[],
-            dogs: &[Vec2::new(0.0, -40.0)],
-            goal: &goal,
-            obstacles: &obstacles,
-            field: &Field::Open,
-            params: &params,
-            step: 0,
-            gcm: shepherd_flock::gcm(&sheep),
-        };
+        let (params, goal) = (ModelParams::default(), far_goal());
+        let dog = [Vec2::new(0.0, -40.0)];
+        let w = view(&sheep, &dog, &obstacles, &params, &goal);
         let straight = w.collecting_point(0);
         // Straight: r_a = 2 below the sheep, pushing it north into the gap.
         assert!(
@@ -514,23 +530,8 @@ mod tests {
         // A dog held by the stop rule (a sheep 1 away) that wants to move: an escape on the
         // third held step, then the detour.
         let sheep = [Vec2::new(1.0, 0.0)];
-        let params = ModelParams::default();
-        let goal = Goal {
-            region: Circle::new(Vec2::new(100.0, 0.0), 1.0),
-            criterion: SuccessCriterion::AllSheep,
-            max_steps: 10,
-        };
-        let w = WorldView {
-            sheep: &sheep,
-            sheep_headings: &[],
-            dogs: &[Vec2::ZERO],
-            goal: &goal,
-            obstacles: &[],
-            field: &Field::Open,
-            params: &params,
-            step: 0,
-            gcm: sheep[0],
-        };
+        let (params, goal) = (ModelParams::default(), far_goal());
+        let w = view(&sheep, &[Vec2::ZERO], &[], &params, &goal);
         let go = DogCommand::go(Vec2::new(10.0, 0.0), shepherd_flock::DogMode::Collecting);
         for step in 0..3 {
             let cmd = nav.steer(&WorldView { step, ..w }, 0, go);

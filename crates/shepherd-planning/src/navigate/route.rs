@@ -2,6 +2,7 @@
 //! along the shortest path round the obstacles grown by a clearance.
 
 use crate::exact::{exact_shortest_path, ExactPath, PathPiece, MAX_EXACT_CIRCLES};
+use shepherd_flock::{resolve_position, Field};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 
@@ -26,52 +27,37 @@ pub enum RouteStep {
     Blocked,
 }
 
-/// The point `p` pushed radially out of every obstacle that contains it (to its boundary
-/// plus a relative margin), a few passes for overlapping ones; `None` if it is still inside
-/// one after them.
+/// The point `p` pushed radially out of every obstacle that contains it (the model's no-entry
+/// rule, [`resolve_position`] of a step from `p` to itself); `None` if it is still inside one.
 pub(crate) fn outside_obstacles(p: Vec2, obstacles: &[Circle]) -> Option<Vec2> {
-    let mut p = p;
-    for _ in 0..8 {
-        let mut moved = false;
-        for o in obstacles {
-            if !o.contains(p) {
-                continue;
-            }
-            let d = p - o.center;
-            let dir = if d == Vec2::ZERO {
-                Vec2::X
-            } else {
-                d / d.length()
-            };
-            let margin = 1e-9 * (1.0 + o.radius + o.center.abs().max_element());
-            p = o.center + dir * (o.radius + margin);
-            moved = true;
-        }
-        if !moved {
-            return Some(p);
-        }
-    }
-    (!obstacles.iter().any(|o| o.contains(p))).then_some(p)
+    let q = resolve_position(p, p, obstacles, &Field::Open);
+    (!obstacles.iter().any(|o| o.contains(q))).then_some(q)
 }
 
 /// The obstacles grown by `clearance`, each growth cut back so that neither `from` nor `to`
 /// is inside (a dog already within the clearance of an obstacle, or a target close to one,
 /// still gets a route: the cut circle passes just inside the end point).
 pub(crate) fn grown(obstacles: &[Circle], clearance: f64, from: Vec2, to: Vec2) -> Vec<Circle> {
-    obstacles
-        .iter()
-        .filter(|o| o.radius > 0.0)
-        .map(|o| {
-            let mut r = o.radius + clearance;
-            for p in [from, to] {
-                let d = p.distance(o.center);
-                if d < r {
-                    r = (d * (1.0 - 1e-9)).max(o.radius);
-                }
+    grown_iter(obstacles, clearance, from, to).collect()
+}
+
+/// [`grown`] without collecting (the straight-line test of every step allocates nothing).
+fn grown_iter(
+    obstacles: &[Circle],
+    clearance: f64,
+    from: Vec2,
+    to: Vec2,
+) -> impl Iterator<Item = Circle> + '_ {
+    obstacles.iter().filter(|o| o.radius > 0.0).map(move |o| {
+        let mut r = o.radius + clearance;
+        for p in [from, to] {
+            let d = p.distance(o.center);
+            if d < r {
+                r = (d * (1.0 - 1e-9)).max(o.radius);
             }
-            Circle::new(o.center, r)
-        })
-        .collect()
+        }
+        Circle::new(o.center, r)
+    })
 }
 
 /// The point at arc length `s` along `path` (its end if `s` is past it).
@@ -137,10 +123,10 @@ pub fn route_step(
     } else {
         0.0
     };
-    let wanted = grown(obstacles, clearance, from, to);
-    if !wanted.iter().any(|c| c.intersects_segment(from, to)) {
+    if !grown_iter(obstacles, clearance, from, to).any(|c| c.intersects_segment(from, to)) {
         return RouteStep::Direct;
     }
+    let wanted = grown(obstacles, clearance, from, to);
     if wanted.len() > MAX_EXACT_CIRCLES {
         return RouteStep::Blocked;
     }

@@ -27,17 +27,13 @@ pub(crate) fn beyond_flock(dog: Vec2, target: Vec2, gcm: Vec2) -> bool {
 }
 
 pub(crate) fn around_flock(dog: Vec2, target: Vec2, gcm: Vec2, radius: f64, turn: f64) -> Vec2 {
+    if !(radius > 0.0 && beyond_flock(dog, target, gcm)) {
+        return target;
+    }
     let from = dog - gcm;
     let to = target - gcm;
-    let usable = radius > 0.0 && from.length_squared() > 0.0 && to.length_squared() > 0.0;
-    if !usable {
-        return target;
-    }
     // Signed angle from the dog's bearing to the target's, in (−π, π].
     let gap = from.perp_dot(to).atan2(from.dot(to));
-    if gap.abs() <= std::f64::consts::FRAC_PI_2 {
-        return target;
-    }
     let sign = if gap >= 0.0 { 1.0 } else { -1.0 };
     let a = from.y.atan2(from.x) + sign * turn;
     gcm + Vec2::new(a.cos(), a.sin()) * radius
