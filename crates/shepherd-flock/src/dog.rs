@@ -96,7 +96,7 @@ pub fn in_unswdst_band(p: Vec2, gcm: Vec2, goal: Vec2) -> bool {
     (0.0..=vv).contains(&t)
 }
 
-/// The UNSWDST choice (paper-notes §2): sheep in the band between the GCM's and the goal's
+/// The UNSWDST choice (see `docs/model.md`, section *UNSWDST*): sheep in the band between the GCM's and the goal's
 /// projections on `goal − gcm` are ignored; among the others, the furthest from the GCM is
 /// collected if it is farther than `herd_radius`; `None` means drive.
 pub fn unswdst_collect_target(

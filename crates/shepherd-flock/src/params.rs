@@ -168,8 +168,9 @@ const STROMBOM_KEYS: [&str; 2] = ["graze_probability", "neighbours"];
 const AUTHORS_KEYS: [&str; 3] = ["cohesion_range", "point_offset", "initial_velocity"];
 
 impl ModelParams {
-    /// Strömbom et al. 2014's published values (paper-notes §1), with the obstacle terms of
-    /// one public library (range 5, weights 3 and 2). The same as `Default`.
+    /// Strömbom et al. 2014's published values, with the obstacle terms of one public library
+    /// (range 5, weights 3 and 2); see `docs/model.md`, sections *Parameters* and *Obstacles
+    /// and the field*. The same as `Default`.
     pub fn strombom() -> Self {
         Self {
             kind: ModelKind::Strombom,

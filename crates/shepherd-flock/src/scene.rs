@@ -85,7 +85,8 @@ impl Goal {
     }
 }
 
-/// The step cap used by the paper authors' related code: `630 + 20·N` (paper-notes §6).
+/// The step cap used by the paper authors' related code: `630 + 20·N` (the paper gives none;
+/// see `docs/model.md`, section *Success and the step cap*).
 pub fn default_step_cap(n_sheep: usize) -> u64 {
     630 + 20 * n_sheep as u64
 }

@@ -19,7 +19,8 @@ pub struct DrivingPointRule {
 }
 
 /// The stage-1 driving point, placed so that the stage-1 problem is feasible at its end
-/// (paper-notes §5: the paper's `P_d = GCM + r_a` can lie inside the sheep's safety circles).
+/// (the paper's `P_d = GCM + r_a` can lie inside the sheep's safety circles; see
+/// `docs/model.md`, section *Stage 1: the driving point*).
 ///
 /// The point is on the ray from `goal` through the GCM of `sheep`, at distance
 /// `R_flock + safety_radius + margin` from the GCM (`R_flock` = [`flock_spread`]); by the

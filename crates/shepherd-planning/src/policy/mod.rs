@@ -259,7 +259,8 @@ enum Trigger {
 }
 
 /// The paper's UNSWDST1: UNSWDST with the two-stage DE path planner (paper, "Two-Phase
-/// Framework"; decisions of paper-notes §5, see the crate README's "Decisions").
+/// Framework"; the gaps it leaves are in `docs/model.md`, section *UNSWDST1, the two-stage
+/// planner*, and the decisions in the crate README's "Decisions").
 ///
 /// **Stage 1** (mode [`DogMode::FollowingPath`]). The driving point is placed by
 /// [`place_driving_point`] (on the ray from the goal through the GCM, `R_flock + r_safety +
