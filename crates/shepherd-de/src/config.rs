@@ -51,6 +51,35 @@ use crate::{ParameterControl, Strategy};
 ///
 /// The only memory that grows with the run's length is [`Solution::history`](crate::Solution),
 /// one [`Evaluation`](crate::Evaluation) (16 bytes) per generation.
+///
+/// # Examples
+///
+/// ```
+/// use shepherd_de::{De, Evaluation, Problem, StopReason};
+///
+/// /// Minimise (x − 1)² + (y − 2)² on [−5, 5]².
+/// struct Bowl;
+///
+/// impl Problem for Bowl {
+///     type Error = std::convert::Infallible;
+///     fn dimension(&self) -> usize { 2 }
+///     fn bounds(&self, _j: usize) -> (f64, f64) { (-5.0, 5.0) }
+///     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Self::Error> {
+///         Ok(Evaluation::feasible((x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)))
+///     }
+/// }
+///
+/// let de = De::builder().population(20).max_generations(200).build()?;
+/// let a = de.solve(&Bowl, 1)?;
+/// assert!((a.best[0] - 1.0).abs() < 1e-4 && (a.best[1] - 2.0).abs() < 1e-4, "{:?}", a.best);
+/// assert_eq!(a.stop_reason, StopReason::MaxGenerations);
+/// assert_eq!(a.evaluations, 20 * (200 + 1)); // the initial population counts
+///
+/// // Same seed, same result, bit for bit; a bad setting is an error, not a panic.
+/// assert_eq!(de.solve(&Bowl, 1)?.best, a.best);
+/// assert!(De::builder().population(2).build().is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct De {
     pub(crate) population: usize,

@@ -81,6 +81,41 @@ impl Evaluation {
 /// `dimension() × population` must be at most
 /// [`De::MAX_POPULATION_X_DIMENSION`](crate::De::MAX_POPULATION_X_DIMENSION); a run checks it
 /// before reading the bounds or allocating anything of that size.
+///
+/// # Examples
+///
+/// ```
+/// use shepherd_de::{De, Evaluation, Problem};
+///
+/// /// Minimise x + y on [0, 10]² subject to x·y ≥ 4 (optimum x = y = 2, objective 4).
+/// struct Hyperbola;
+///
+/// impl Problem for Hyperbola {
+///     type Error = std::convert::Infallible;
+///     fn dimension(&self) -> usize { 2 }
+///     fn bounds(&self, _j: usize) -> (f64, f64) { (0.0, 10.0) }
+///     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Self::Error> {
+///         Ok(Evaluation {
+///             objective: x[0] + x[1],
+///             violation: (4.0 - x[0] * x[1]).max(0.0), // 0 exactly when the constraint holds
+///         })
+///     }
+///     // Optional: start one member at a point known to be feasible.
+///     fn initial_guess(&self, k: usize, x: &mut [f64]) -> bool {
+///         if k > 0 {
+///             return false;
+///         }
+///         x.copy_from_slice(&[4.0, 4.0]);
+///         true
+///     }
+/// }
+///
+/// assert!(!Hyperbola.evaluate(&[1.0, 1.0])?.is_feasible());
+/// let best = De::builder().max_generations(300).build()?.solve(&Hyperbola, 3)?;
+/// assert!(best.is_feasible());
+/// assert!((best.objective - 4.0).abs() < 1e-3, "{}", best.objective);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub trait Problem {
     /// The error an evaluation can fail with.
     type Error: std::error::Error + Send + Sync + 'static;

@@ -24,10 +24,15 @@
 //!         max_steps: 3000,
 //!     },
 //! };
-//! let mut sim = Simulation::new(setup, 42).unwrap();
+//! let mut sim = Simulation::new(setup.clone(), 42).unwrap();
 //! let outcome = sim.run(&mut UnswdstPolicy, &mut NoRecorder);
-//! assert!(outcome.steps <= 3000);
-//! println!("success: {}, steps: {}", outcome.success, outcome.steps);
+//! assert!(outcome.success, "{outcome:?}");
+//! assert!(outcome.final_gcm_to_goal <= 15.0);
+//! // The GCM starts ≈ 99 from the goal's centre, and no sheep steps more than δ = 1:
+//! assert!(outcome.steps >= 84, "{} steps", outcome.steps);
+//! // Same seed, same run, bit for bit.
+//! let again = Simulation::new(setup, 42).unwrap().run(&mut UnswdstPolicy, &mut NoRecorder);
+//! assert_eq!(again, outcome);
 //! ```
 //!
 //! Conventions: every direction is a unit vector, and normalising a zero (or non-finite)
@@ -64,3 +69,8 @@ pub use shepherd_geom::math::Vec2;
 pub use shepherd_geom::Circle;
 pub use simulation::{Divergence, ModeCounts, RunOutcome, Simulation};
 pub use vecmath::{random_unit, unit};
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -206,6 +206,55 @@ impl WorldView<'_> {
 /// A policy may keep state between steps (a planned path, the current way-point, ...); it is
 /// used for one run at a time, and [`reset`](Self::reset) is called at the start of
 /// [`crate::Simulation::run`].
+///
+/// # Examples
+///
+/// A dog that never moves, and one that does what [`UnswdstPolicy`] does through the view's
+/// helper: the second reproduces UNSWDST's run exactly.
+///
+/// ```
+/// use shepherd_flock::*;
+///
+/// struct Statue;
+/// impl HerdingPolicy for Statue {
+///     fn decide(&mut self, _w: &WorldView<'_>, _dog: usize, _rng: &mut ChaCha8Rng) -> DogCommand {
+///         DogCommand::stay(DogMode::Idle) // no step, no noise
+///     }
+///     fn name(&self) -> &str { "statue" }
+/// }
+///
+/// struct Mine;
+/// impl HerdingPolicy for Mine {
+///     fn decide(&mut self, w: &WorldView<'_>, _dog: usize, _rng: &mut ChaCha8Rng) -> DogCommand {
+///         w.unswdst_command() // collect the furthest sheep outside the band, or drive
+///     }
+///     fn name(&self) -> &str { "mine" }
+/// }
+///
+/// let setup = Setup {
+///     params: ModelParams::default(),
+///     sheep: (0..5).map(|i| Vec2::new(60.0 + f64::from(i), 60.0)).collect(),
+///     dogs: vec![Vec2::new(90.0, 90.0)],
+///     obstacles: vec![],
+///     field: Field::Open,
+///     goal: Goal {
+///         region: Circle::new(Vec2::ZERO, 10.0),
+///         criterion: SuccessCriterion::Gcm,
+///         max_steps: 60,
+///     },
+/// };
+/// let mut sim = Simulation::new(setup.clone(), 5)?;
+/// let still = sim.run(&mut Statue, &mut NoRecorder);
+/// assert!(!still.success);
+/// assert_eq!((still.steps, still.modes.idle), (60, 60));
+/// assert_eq!(sim.dogs()[0], Vec2::new(90.0, 90.0));
+///
+/// let mine = Simulation::new(setup.clone(), 5)?.run(&mut Mine, &mut NoRecorder);
+/// let unswdst = Simulation::new(setup, 5)?.run(&mut UnswdstPolicy, &mut NoRecorder);
+/// assert_eq!(mine, unswdst);
+/// assert_eq!(mine.modes.collecting + mine.modes.driving, 60);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub trait HerdingPolicy {
     /// The target of dog `dog` this step.
     fn decide(&mut self, world: &WorldView<'_>, dog: usize, rng: &mut ChaCha8Rng) -> DogCommand;
@@ -256,7 +305,7 @@ impl HerdingPolicy for StrombomPolicy {
     }
 }
 
-/// UNSWDST (the paper's variant, paper-notes §2): as Strömbom, but sheep whose projection on
+/// UNSWDST (the paper's variant; see `docs/model.md`, section *UNSWDST*): as Strömbom, but sheep whose projection on
 /// `goal − GCM` lies between the GCM's and the goal's are ignored when picking the sheep to
 /// collect.
 #[derive(Debug, Clone, Copy, Default)]

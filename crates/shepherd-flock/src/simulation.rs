@@ -111,6 +111,41 @@ pub struct RunOutcome {
 ///
 /// Each [`step`](Self::step) is synchronous: the policy and every force see the state at the
 /// start of the step; then all agents move at once.
+///
+/// # Examples
+///
+/// Step by hand (or call [`run`](Self::run) to go to the end): a lone sheep with a dog 10 units
+/// to its west flees east, one unit per step.
+///
+/// ```
+/// use shepherd_flock::{
+///     Circle, Field, Goal, ModelParams, Setup, Simulation, StrombomPolicy, SuccessCriterion, Vec2,
+/// };
+///
+/// let start = Vec2::new(50.0, 0.0);
+/// let setup = Setup {
+///     params: ModelParams::default(), // Strömbom's values: δ = 1, δ_s = 1.5, r_s = 65
+///     sheep: vec![start],
+///     dogs: vec![Vec2::new(40.0, 0.0)],
+///     obstacles: vec![],
+///     field: Field::Open,
+///     goal: Goal {
+///         region: Circle::new(Vec2::new(200.0, 0.0), 5.0),
+///         criterion: SuccessCriterion::AllSheep,
+///         max_steps: 100,
+///     },
+/// };
+/// let mut sim = Simulation::new(setup, 7)?;
+/// for _ in 0..10 {
+///     sim.step(&mut StrombomPolicy);
+/// }
+/// assert_eq!(sim.steps(), 10);
+/// let sheep = sim.sheep()[0];
+/// assert!(sheep.x > 55.0, "{sheep}"); // pushed away from the dog...
+/// assert!(sheep.distance(start) <= 10.0 + 1e-9); // ...at one unit per step at most
+/// assert!(!sim.is_success());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Simulation {
     params: ModelParams,

@@ -58,3 +58,8 @@ pub use policy::{
     Stage1Pace, Unswdst1Config, Unswdst1Policy, Unswdst1Stats,
 };
 pub use problem::{PathConfig, PathProblem, MAX_CIRCLES, MAX_SAMPLES};
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

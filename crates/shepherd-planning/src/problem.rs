@@ -85,6 +85,34 @@ impl Default for PathConfig {
 /// [`MAX_SAMPLES`] points) and tests a
 /// sample only against the circles of its cell of a uniform grid (circles bucketed by the cells
 /// their `r + R` disc meets). The problem is immutable, hence `Sync`.
+///
+/// # Examples
+///
+/// Stage 2 with one obstacle on the straight line: the line is infeasible, the paper's DE
+/// (population 30, 150 generations, `D = 3`) finds a detour close to the exact optimum.
+///
+/// ```
+/// use shepherd_de::{De, Problem};
+/// use shepherd_geom::{Circle, Vec2};
+/// use shepherd_planning::{exact_shortest_path, FieldBounds, PathConfig, PathProblem};
+///
+/// let (gcm, goal) = (Vec2::new(80.0, 80.0), Vec2::ZERO);
+/// let obstacles = [Circle::new(Vec2::new(40.0, 40.0), 10.0)];
+/// let field = FieldBounds::square(200.0);
+/// let problem = PathProblem::stage2(gcm, goal, &obstacles, 5.0, field, PathConfig::default())?;
+/// assert_eq!(problem.dimension(), 6); // [x1, y1, x2, y2, x3, y3]
+///
+/// // Way-points on the straight line: length 80·√2, through the obstacle.
+/// let straight = problem.evaluate(&[60.0, 60.0, 40.0, 40.0, 20.0, 20.0])?;
+/// assert!((straight.objective - 80.0 * 2f64.sqrt()).abs() < 1e-9);
+/// assert!(!straight.is_feasible());
+///
+/// let best = De::builder().build()?.solve(&problem, 42)?;
+/// assert!(best.is_feasible());
+/// let exact = exact_shortest_path(gcm, goal, &obstacles, 5.0)?;
+/// assert!(best.objective > straight.objective && best.objective < 1.05 * exact.length);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathProblem {
     start: Vec2,
