@@ -1,7 +1,7 @@
 //! Figures and per-run files: the field with every agent's track (SVG), a trajectory as CSV.
 
 use crate::render::{extent, Palette, SvgCanvas};
-use crate::scenario::Scenario;
+use shepherd_scenario::Scenario;
 use shepherd_flock::{AgentKind, Trajectory, Vec2};
 use std::fmt::Write as _;
 
@@ -121,7 +121,7 @@ mod tests {
 
     #[test]
     fn csv_has_one_line_per_agent_per_frame_and_svg_one_track_per_agent() {
-        let s = crate::builtin::table1().unwrap().with_n(3);
+        let s = shepherd_scenario::builtin::table1().unwrap().with_n(3);
         let (r, t) = run_recorded(&s, 0).unwrap();
         let csv = trajectory_csv(&t);
         assert_eq!(csv.lines().count(), 1 + t.frames.len() * 4);

@@ -84,7 +84,7 @@ pub fn min_gap() -> f64 {
 /// One generated layout: which file, how many obstacles of which radius, the generator's seed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LayoutSpec {
-    /// The paper's name (`"6 small"`, …), as in [`crate::builtin::TABLE2_LAYOUTS`].
+    /// The paper's name (`"6 small"`, …), as in [`shepherd_scenario::builtin::TABLE2_LAYOUTS`].
     pub name: &'static str,
     /// Number of obstacles.
     pub count: usize,

@@ -11,7 +11,6 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-pub mod builtin;
 mod figures;
 pub mod layout;
 pub mod output;
@@ -21,7 +20,6 @@ pub mod render;
 mod report;
 pub mod robustness;
 mod runner;
-mod scenario;
 pub mod stats;
 mod stream;
 mod tables;
@@ -41,10 +39,10 @@ pub use runner::{
     initial_setup, make_policy, run_all, run_one, run_recorded, run_scenario, run_seed,
     run_with_seed, BoxedPolicy, RunError, RunResult, RunSet,
 };
-pub use scenario::{
-    FieldKind, FieldSpec, FlockSpec, GoalRadiusRule, GoalSpec, Issue, PolicyKind, Scenario,
-    ScenarioError, MAX_COORD, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_RUNS, MAX_SEED, MAX_SHEEP,
-    MAX_STEPS,
+pub use shepherd_scenario::{
+    builtin, FieldKind, FieldSpec, FlockSpec, GoalRadiusRule, GoalSpec, Issue, PolicyKind,
+    Scenario, ScenarioError, MAX_COORD, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_RUNS, MAX_SEED,
+    MAX_SHEEP, MAX_STEPS,
 };
 pub use stats::StepStats;
 pub use stream::{CsvTrajectoryWriter, THINNED_FRAMES, THINNED_POINTS};

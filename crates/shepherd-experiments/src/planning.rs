@@ -3,7 +3,7 @@
 
 use crate::render::{extent, Palette, SvgCanvas};
 use crate::runner::initial_setup;
-use crate::scenario::Scenario;
+use shepherd_scenario::Scenario;
 use crate::tables::{aligned, column_widths, ExperimentError};
 use rand::SeedableRng;
 use shepherd_flock::{ChaCha8Rng, Circle, HerdingPolicy, Simulation, Vec2};
@@ -279,7 +279,7 @@ pub struct PlannerQuality {
     pub stage: PlanStage,
     /// Seeds per layout.
     pub seeds: usize,
-    /// One row per layout, in [`crate::builtin::TABLE2_LAYOUTS`] order.
+    /// One row per layout, in [`shepherd_scenario::builtin::TABLE2_LAYOUTS`] order.
     pub rows: Vec<QualityRow>,
 }
 
@@ -384,8 +384,8 @@ pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
 pub fn planner_quality(stage: PlanStage, seeds: usize) -> Result<PlannerQuality, ExperimentError> {
     use rayon::prelude::*;
     let mut rows = Vec::new();
-    for (layout, _) in crate::builtin::TABLE2_LAYOUTS {
-        let s = crate::builtin::table2(layout)?;
+    for (layout, _) in shepherd_scenario::builtin::TABLE2_LAYOUTS {
+        let s = shepherd_scenario::builtin::table2(layout)?;
         let entries = (0..seeds)
             .into_par_iter()
             .map(|i| {
@@ -419,7 +419,7 @@ mod tests {
 
     #[test]
     fn both_stages_on_the_13_obstacle_layout_compare_with_the_exact_optimum() {
-        let s = crate::builtin::table2("13 large").unwrap();
+        let s = shepherd_scenario::builtin::table2("13 large").unwrap();
         let one = plan_initial(&s, PlanStage::Stage1, 5).unwrap();
         assert_eq!(one.stage_number(), 1);
         assert_eq!(one.start, s.dog_start);
@@ -491,7 +491,7 @@ mod tests {
     #[test]
     fn stage1_from_inside_a_safety_circle_is_an_error() {
         // A dog in the middle of the spawn square is within r_s = 65 of every sheep.
-        let mut s = crate::builtin::table1().unwrap();
+        let mut s = shepherd_scenario::builtin::table1().unwrap();
         s.dog_start = (s.flock.spawn_min + s.flock.spawn_max) / 2.0;
         let e = plan_initial(&s, PlanStage::Stage1, 1).unwrap_err();
         assert!(e.to_string().contains("safety circle"), "{e}");

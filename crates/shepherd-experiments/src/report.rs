@@ -1,12 +1,12 @@
 //! The report of `shepherd reproduce`: figures (SVG, one GIF) and `report.md`.
 
-use crate::builtin;
+use shepherd_scenario::builtin;
 use crate::figures::{scenario_svg, trajectory_points, trajectory_svg, view_box};
 use crate::output::{prepare_output_dir, write_atomic};
 use crate::planning::{plan_initial, PlannerQuality};
 use crate::render::{Animation, AnimationFrame, BarChart, BarGroup, BarValue};
 use crate::runner::{initial_setup, run_recorded, run_seed};
-use crate::scenario::{PolicyKind, Scenario};
+use shepherd_scenario::{PolicyKind, Scenario};
 use crate::tables::{ExperimentError, ReproTable};
 use shepherd_flock::{RunOutcome, Simulation, Trajectory};
 use shepherd_planning::{PlanStage, Unswdst1Policy};

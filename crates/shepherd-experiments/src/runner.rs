@@ -1,7 +1,7 @@
 //! Running scenarios: one run from its seed, and many runs in parallel over the cores with
 //! results that are identical, bit for bit, whatever the number of threads.
 
-use crate::scenario::{PolicyKind, Scenario};
+use shepherd_scenario::{PolicyKind, Scenario};
 use crate::stats::StepStats;
 use rand::SeedableRng;
 use rayon::prelude::*;
@@ -302,7 +302,7 @@ mod tests {
 
     #[test]
     fn results_are_identical_whatever_the_number_of_threads() {
-        let base = crate::builtin::table1().unwrap();
+        let base = shepherd_scenario::builtin::table1().unwrap();
         let scenarios: Vec<Scenario> = [
             (10, PolicyKind::Strombom),
             (10, PolicyKind::Unswdst),
@@ -347,7 +347,7 @@ mod tests {
 
     #[test]
     fn progress_is_called_once_per_run() {
-        let s = crate::builtin::table1().unwrap().with_n(5).with_runs(4);
+        let s = shepherd_scenario::builtin::table1().unwrap().with_n(5).with_runs(4);
         let count = std::sync::atomic::AtomicUsize::new(0);
         run_all(&[s.clone(), s], &|| {
             count.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -358,7 +358,7 @@ mod tests {
 
     #[test]
     fn explicit_seed_overrides_the_derived_one() {
-        let s = crate::builtin::table1().unwrap().with_n(5);
+        let s = shepherd_scenario::builtin::table1().unwrap().with_n(5);
         let a = run_with_seed(&s, 0, 99, &mut NoRecorder).unwrap();
         let b = run_with_seed(&s, 0, 99, &mut NoRecorder).unwrap();
         let c = run_one(&s, 0, &mut NoRecorder).unwrap();
@@ -372,7 +372,7 @@ mod tests {
 
     #[test]
     fn spawn_failure_is_an_error() {
-        let mut s = crate::builtin::table1().unwrap();
+        let mut s = shepherd_scenario::builtin::table1().unwrap();
         // An obstacle covering the spawn square (`run_one` does not re-validate the scenario).
         s.obstacles = vec![shepherd_flock::Circle::new(
             shepherd_flock::Vec2::new(190.0, 190.0),

@@ -1,10 +1,10 @@
 //! The paper's tables: which scenarios they run, and their rendering (text in the paper's
 //! layout with the paper's values beside ours, Markdown, JSON, and every run as CSV).
 
-use crate::builtin::{self, PaperModel};
+use shepherd_scenario::builtin::{self, PaperModel};
 use crate::paper::{self, PaperCell};
 use crate::runner::{run_all, RunError, RunSet};
-use crate::scenario::{PolicyKind, Scenario, ScenarioError};
+use shepherd_scenario::{PolicyKind, Scenario, ScenarioError};
 use crate::stats::StepStats;
 use serde::Serialize;
 use shepherd_flock::SuccessCriterion;
@@ -168,8 +168,8 @@ fn dog_text(s: &Scenario) -> String {
 
 fn field_text(s: &Scenario) -> &'static str {
     match s.field.kind {
-        crate::scenario::FieldKind::Open => "open, nominal",
-        crate::scenario::FieldKind::Paddock => "bounded (a paddock)",
+        shepherd_scenario::FieldKind::Open => "open, nominal",
+        shepherd_scenario::FieldKind::Paddock => "bounded (a paddock)",
     }
 }
 

@@ -4,7 +4,7 @@
 use super::layouts::{random_layouts, RandomLayout};
 use super::report::{RunRecord, SuiteReport};
 use super::stall::StallMeter;
-use crate::builtin::{table2_for, PaperModel};
+use shepherd_scenario::builtin::{table2_for, PaperModel};
 use crate::{run_seed, run_with_seed, PolicyKind, RunError, Scenario, ScenarioError, MAX_SHEEP};
 use rayon::prelude::*;
 use shepherd_flock::ModelKind;
@@ -218,7 +218,7 @@ pub enum SuiteError {
 /// paper tables'.
 ///
 /// # Errors
-/// As [`crate::builtin::builtin`].
+/// As [`shepherd_scenario::builtin::builtin`].
 pub fn base_scenario(model: ModelKind) -> Result<Scenario, ScenarioError> {
     let paper = match model {
         ModelKind::Strombom => PaperModel::Strombom,

@@ -1,7 +1,7 @@
 //! The scenarios `reproduce` uses, embedded in the library (the files in `configs/`), so the
 //! binary runs from any directory with no files.
 
-use crate::scenario::{Scenario, ScenarioError};
+use crate::{Scenario, ScenarioError};
 
 /// Every embedded scenario file: `(file name, contents)`.
 pub const BUILTIN_CONFIGS: &[(&str, &str)] = &[

@@ -1,0 +1,146 @@
+//! [`Scenario::to_toml_string`]: a scenario as a file that reads back to an equal scenario.
+
+use crate::schema::{FieldKind, PolicyKind, Scenario};
+use serde::Serialize;
+use shepherd_flock::{ModelKind, ModelParams, SuccessCriterion, Vec2};
+use shepherd_planning::{NavigationConfig, Unswdst1Config};
+use std::fmt::Write as _;
+
+impl Scenario {
+    /// The scenario as a TOML file that [`Scenario::from_toml_str`] reads back to an equal
+    /// scenario. Only model parameters that differ from the defaults are written.
+    pub fn to_toml_string(&self) -> String {
+        let kind = self.model.kind;
+        let defaults = toml::Value::try_from(ModelParams::for_kind(kind)).ok();
+        let ours = toml::Value::try_from(self.model.clone()).ok();
+        let mut model = toml::Table::new();
+        if let (Some(toml::Value::Table(d)), Some(toml::Value::Table(o))) = (defaults, ours) {
+            let keys = ModelParams::keys(kind);
+            for (k, v) in o {
+                // `kind` is written whenever it is not the default; so is every key the kind
+                // reads that differs from the kind's default.
+                let differs = d.get(&k) != Some(&v) || k == "kind" && kind != ModelKind::Strombom;
+                if keys.contains(&k.as_str()) && differs {
+                    model.insert(k, v);
+                }
+            }
+        }
+        let file = OutFile {
+            name: &self.name,
+            description: &self.description,
+            runs: self.runs,
+            seed: self.seed,
+            policy: self.policy,
+            field: OutField {
+                kind: self.field.kind,
+                min: arr(self.field.min),
+                max: arr(self.field.max),
+            },
+            goal: OutGoal {
+                center: arr(self.goal.center),
+                radius: match self.goal.radius_rule {
+                    Some(rule) => toml::Value::String(rule.as_str().into()),
+                    None => toml::Value::Float(self.goal.radius),
+                },
+                criterion: self.goal.criterion,
+                max_steps: self.goal.max_steps,
+            },
+            flock: OutFlock {
+                n: self.flock.n,
+                spawn_min: arr(self.flock.spawn_min),
+                spawn_max: arr(self.flock.spawn_max),
+            },
+            dog: match self.dog_offset_from_flock {
+                None => OutDog {
+                    start: Some(arr(self.dog_start)),
+                    offset_from_flock: None,
+                },
+                Some(off) => OutDog {
+                    start: None,
+                    offset_from_flock: Some(arr(off)),
+                },
+            },
+            planner: self.planner.clone(),
+            navigation: self.navigation.clone(),
+            obstacles: self
+                .obstacles
+                .iter()
+                .map(|o| OutObstacle {
+                    center: arr(o.center),
+                    radius: o.radius,
+                })
+                .collect(),
+        };
+        let mut text =
+            toml::to_string(&file).unwrap_or_else(|e| format!("# cannot serialise: {e}\n"));
+        // `[model]` by hand, each value inline (`neighbours = { count = 5 }`): the serialiser
+        // would write a nested value as a `[model.neighbours]` sub-table, which the key-by-key
+        // reader of `[model]` does not take.
+        if !model.is_empty() {
+            text.push_str("\n[model]\n");
+            for (k, v) in &model {
+                let _ = writeln!(text, "{k} = {v}");
+            }
+        }
+        text
+    }
+}
+
+#[derive(Serialize)]
+struct OutFile<'a> {
+    name: &'a str,
+    description: &'a str,
+    runs: usize,
+    seed: u64,
+    policy: PolicyKind,
+    field: OutField,
+    goal: OutGoal,
+    flock: OutFlock,
+    dog: OutDog,
+    planner: Unswdst1Config,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    navigation: Option<NavigationConfig>,
+    obstacles: Vec<OutObstacle>,
+}
+
+#[derive(Serialize)]
+struct OutField {
+    kind: FieldKind,
+    min: [f64; 2],
+    max: [f64; 2],
+}
+
+#[derive(Serialize)]
+struct OutGoal {
+    center: [f64; 2],
+    radius: toml::Value,
+    criterion: SuccessCriterion,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    max_steps: Option<u64>,
+}
+
+#[derive(Serialize)]
+struct OutFlock {
+    n: usize,
+    spawn_min: [f64; 2],
+    spawn_max: [f64; 2],
+}
+
+#[derive(Serialize)]
+struct OutDog {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    start: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    offset_from_flock: Option<[f64; 2]>,
+}
+
+#[derive(Serialize)]
+struct OutObstacle {
+    center: [f64; 2],
+    radius: f64,
+}
+
+fn arr(p: Vec2) -> [f64; 2] {
+    [p.x, p.y]
+}
+
