@@ -55,6 +55,7 @@ pub use shepherd_experiments as experiments;
 pub use shepherd_flock as flock;
 pub use shepherd_geom as geom;
 pub use shepherd_planning as planning;
+pub use shepherd_scenario as scenario;
 
 /// The README's Rust examples, compiled and run as doc tests.
 #[cfg(doctest)]

@@ -1,8 +1,8 @@
 //! Every scenario file in `configs/` loads and validates, and the copies embedded in the
 //! library (used by `shepherd reproduce`) are the committed files, byte for byte.
 
-use shepherd::experiments::builtin::{builtin, BUILTIN_CONFIGS};
-use shepherd::experiments::Scenario;
+use shepherd::scenario::builtin::{builtin, BUILTIN_CONFIGS};
+use shepherd::scenario::Scenario;
 use std::path::Path;
 
 /// Every `.toml` under `configs/` (one level of sub-folders, e.g. `configs/authors/`).

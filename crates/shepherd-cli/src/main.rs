@@ -14,17 +14,17 @@
 use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use shepherd_experiments::builtin::PaperModel;
 use shepherd_experiments::robustness::{
     acceptance_markdown, run_suite, suite_markdown, summary_markdown, SuiteEntry, SuiteSpec,
 };
 use shepherd_experiments::{
     begin_set, plan_initial, planner_quality, report_markdown, run_seed, run_tables, run_with_seed,
-    table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan, table2_plan,
-    table2_plan_for, trajectory_svg, write_atomic, write_figures, write_manifest, AtomicFile,
-    CsvTrajectoryWriter, PolicyKind, Scenario, TablePlan, MAX_RUNS,
+    table1_plan, table2_other_pace_plan, table2_plan, trajectory_svg, write_atomic, write_figures,
+    write_manifest, AtomicFile, CsvTrajectoryWriter, PolicyKind, Scenario, TablePlan,
 };
 use shepherd_planning::PlanStage;
+use shepherd_scenario::builtin::PaperModel;
+use shepherd_scenario::{FieldKind, MAX_RUNS};
 use std::io::{IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -335,8 +335,8 @@ fn cmd_validate(config: &Path) -> Result<()> {
         s.flock.n,
         s.obstacles.len(),
         match s.field.kind {
-            shepherd_experiments::FieldKind::Open => "open",
-            shepherd_experiments::FieldKind::Paddock => "paddock",
+            FieldKind::Open => "open",
+            FieldKind::Paddock => "paddock",
         },
         s.field.max.x - s.field.min.x,
         s.field.max.y - s.field.min.y,
@@ -576,23 +576,23 @@ fn cmd_reproduce(
     begin_set(out)?;
     let plans: Vec<TablePlan> = match table {
         Some(TableArg::Table1) => vec![
-            table1_plan(runs)?,
-            table1_plan_for(PaperModel::Authors, runs)?,
+            table1_plan(PaperModel::Strombom, runs)?,
+            table1_plan(PaperModel::Authors, runs)?,
         ],
         Some(TableArg::Table2) => vec![
-            table2_plan(runs)?,
-            table2_plan_for(PaperModel::Authors, runs)?,
+            table2_plan(PaperModel::Strombom, runs)?,
+            table2_plan(PaperModel::Authors, runs)?,
         ],
         None => {
             let mut plans = vec![
-                table1_plan_for(PaperModel::Authors, runs)?,
-                table2_plan_for(PaperModel::Authors, runs)?,
-                table1_plan(runs)?,
-                table2_plan(runs)?,
+                table1_plan(PaperModel::Authors, runs)?,
+                table2_plan(PaperModel::Authors, runs)?,
+                table1_plan(PaperModel::Strombom, runs)?,
+                table2_plan(PaperModel::Strombom, runs)?,
             ];
             if variants {
                 plans.push(table2_other_pace_plan(PaperModel::Authors, runs)?);
-                plans.push(table2_paced_plan(runs)?);
+                plans.push(table2_other_pace_plan(PaperModel::Strombom, runs)?);
             }
             plans
         }

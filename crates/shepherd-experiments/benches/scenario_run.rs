@@ -7,7 +7,8 @@
 #![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use shepherd_experiments::{builtin, run_one, PolicyKind, Scenario};
+use shepherd_experiments::scenario::builtin;
+use shepherd_experiments::{run_one, PolicyKind, Scenario};
 use shepherd_flock::NoRecorder;
 use std::hint::black_box;
 

@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release -p shepherd-experiments --example scenario_stats -- CONFIG RUNS POLICY N...`
 
-use shepherd_experiments::{run_scenario, PolicyKind, Scenario};
+use shepherd_experiments::{run_all, PolicyKind, Scenario};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     for n in ns {
         let s = base.with_n(n.parse()?).with_policy(policy).with_runs(runs);
-        let set = run_scenario(&s)?;
+        let set = &run_all(std::slice::from_ref(&s), &|| {})?[0];
         let st = &set.stats;
         println!(
             "{} N={n} {policy}: success {:.0} %, best {:?}, mean {:.1?}, std {:.2?}",

@@ -11,7 +11,8 @@
 //! to every DE seed, to check other DE seeds).
 
 use shepherd_de::{De, Observer, ParameterControl, Progress, Strategy, Weights};
-use shepherd_experiments::{builtin, initial_setup, run_seed};
+use shepherd_experiments::scenario::builtin;
+use shepherd_experiments::{initial_setup, run_seed};
 use shepherd_flock::{Circle, Simulation};
 use shepherd_planning::{exact_shortest_path, PathConfig, PathProblem, Unswdst1Policy};
 use std::collections::HashMap;

@@ -1,8 +1,8 @@
 //! Figures and per-run files: the field with every agent's track (SVG), a trajectory as CSV.
 
 use crate::render::{extent, Palette, SvgCanvas};
-use shepherd_scenario::Scenario;
 use shepherd_flock::{AgentKind, Trajectory, Vec2};
+use shepherd_scenario::Scenario;
 use std::fmt::Write as _;
 
 /// A trajectory as CSV: `step,agent,kind,x,y`, one line per agent per frame (sheep first,
@@ -27,7 +27,7 @@ pub fn trajectory_csv(trajectory: &Trajectory) -> String {
 
 /// The world rectangle shown for a scenario: its field extent, grown to include its obstacles
 /// and goal and `extra` points (agents that left an open field), with a small margin.
-pub fn view_box(scenario: &Scenario, extra: impl IntoIterator<Item = Vec2>) -> (Vec2, Vec2) {
+pub(crate) fn view_box(scenario: &Scenario, extra: impl IntoIterator<Item = Vec2>) -> (Vec2, Vec2) {
     let points = [scenario.field.min, scenario.field.max]
         .into_iter()
         .chain(extra);

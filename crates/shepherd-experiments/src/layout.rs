@@ -45,33 +45,33 @@ use shepherd_flock::{Circle, ModelParams, Vec2};
 use shepherd_geom::{closest_point_on_segment, point_segment_distance};
 
 /// The field: `[0, FIELD]²`.
-pub const FIELD: f64 = 200.0;
+pub(crate) const FIELD: f64 = 200.0;
 /// Lower corner of the spawn box `[60, 100]²`.
-pub const SPAWN_MIN: Vec2 = Vec2::new(60.0, 60.0);
+pub(crate) const SPAWN_MIN: Vec2 = Vec2::new(60.0, 60.0);
 /// Upper corner of the spawn box.
-pub const SPAWN_MAX: Vec2 = Vec2::new(100.0, 100.0);
+pub(crate) const SPAWN_MAX: Vec2 = Vec2::new(100.0, 100.0);
 /// Goal centre and dog start.
-pub const ORIGIN: Vec2 = Vec2::ZERO;
+pub(crate) const ORIGIN: Vec2 = Vec2::ZERO;
 /// An obstacle's boundary keeps this far from the spawn box (twice the obstacles' repulsion
 /// range: no sheep is repelled at spawn).
-pub const SPAWN_CLEARANCE: f64 = 10.0;
+pub(crate) const SPAWN_CLEARANCE: f64 = 10.0;
 /// An obstacle's boundary keeps at least this far from the goal's centre and the dog's start
 /// (a floor under [`LayoutSpec::goal_clearance`]).
-pub const ORIGIN_CLEARANCE: f64 = 25.0;
+pub(crate) const ORIGIN_CLEARANCE: f64 = 25.0;
 /// An obstacle lies across the straight route from the spawn box's centre to the goal when its
 /// boundary is within this distance of the segment.
-pub const ROUTE_CLEARANCE: f64 = 10.0;
+pub(crate) const ROUTE_CLEARANCE: f64 = 10.0;
 /// The goal region's radius.
-pub const GOAL_RADIUS: f64 = 15.0;
+pub(crate) const GOAL_RADIUS: f64 = 15.0;
 /// The opening the gap rule leaves between two obstacles inflated by the flock radius `R`
 /// (twice the obstacles' repulsion range), so that no passage is a sliver.
 pub const OPENING: f64 = 10.0;
 /// The smallest flock of Table 2.
-pub const SMALLEST_FLOCK: usize = 20;
+pub(crate) const SMALLEST_FLOCK: usize = 20;
 
 /// The stage-2 flock radius of the smallest Table-2 flock as the UNSWDST1 policy bounds it:
 /// `f(20) + pad = r_a · 20^(2/3) + obstacle_range ≈ 19.74` (default model parameters).
-pub fn flock_radius() -> f64 {
+pub(crate) fn flock_radius() -> f64 {
     let p = ModelParams::default();
     p.herd_radius(SMALLEST_FLOCK) + p.obstacle_range
 }
@@ -162,12 +162,12 @@ pub const TABLE2_LAYOUT_SPECS: [LayoutSpec; 3] = [
 ];
 
 /// Distance from `p` to the segment `a`–`b`.
-pub fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+pub(crate) fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
     point_segment_distance(p, a, b)
 }
 
 /// Distance from `p` to the spawn box (0 inside).
-pub fn box_distance(p: Vec2) -> f64 {
+pub(crate) fn box_distance(p: Vec2) -> f64 {
     p.distance(p.clamp(SPAWN_MIN, SPAWN_MAX))
 }
 
@@ -180,7 +180,7 @@ fn route_start() -> Vec2 {
 ///
 /// # Errors
 /// The first rule `c` breaks, in words.
-pub fn check_one(c: Circle, placed: &[Circle], spec: &LayoutSpec) -> Result<(), String> {
+pub(crate) fn check_one(c: Circle, placed: &[Circle], spec: &LayoutSpec) -> Result<(), String> {
     let (x, y, r) = (c.center.x, c.center.y, c.radius);
     let min_gap = spec.gap();
     let e = spec.inset();
@@ -208,7 +208,7 @@ pub fn check_one(c: Circle, placed: &[Circle], spec: &LayoutSpec) -> Result<(), 
 }
 
 /// Whether obstacle `o` lies across the straight route from the spawn box's centre to the goal.
-pub fn is_on_route(o: Circle) -> bool {
+pub(crate) fn is_on_route(o: Circle) -> bool {
     segment_distance(o.center, route_start(), ORIGIN) <= o.radius + ROUTE_CLEARANCE
 }
 
@@ -316,7 +316,7 @@ pub fn generate(spec: &LayoutSpec) -> Vec<Circle> {
 }
 
 /// As [`generate`], giving up after `restarts` fresh draws.
-pub fn try_generate(spec: &LayoutSpec, restarts: usize) -> Option<Vec<Circle>> {
+pub(crate) fn try_generate(spec: &LayoutSpec, restarts: usize) -> Option<Vec<Circle>> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     let r = spec.radius;
     let k = spec.on_route;

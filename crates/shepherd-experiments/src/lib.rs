@@ -1,52 +1,48 @@
-//! Experiments for shepherd: scenarios in TOML, a parallel deterministic runner, the paper's
-//! tables and figures.
+//! Experiments for shepherd: a parallel deterministic runner over scenarios
+//! ([`shepherd_scenario`], re-exported as [`scenario`]), the paper's tables, figures and
+//! report, and the robustness suite.
+//!
+//! Run with [`run_one`] (one run, any [`shepherd_flock::Recorder`]) or [`run_all`] (every run
+//! of every scenario, in parallel, collected in order):
 //!
 //! ```
-//! use shepherd_experiments::{builtin, run_scenario, PolicyKind};
+//! use shepherd_experiments::{run_all, scenario::builtin, PolicyKind};
 //!
 //! let scenario = builtin::table1()?.with_n(10).with_runs(2).with_policy(PolicyKind::Unswdst);
-//! let set = run_scenario(&scenario)?;
-//! assert_eq!(set.results.len(), 2);
-//! println!("success rate {:.0} %", 100.0 * set.stats.success_rate());
+//! let sets = run_all(&[scenario], &|| {})?;
+//! assert_eq!(sets[0].results.len(), 2);
+//! println!("success rate {:.0} %", 100.0 * sets[0].stats.success_rate());
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
 mod figures;
 pub mod layout;
-pub mod output;
-pub mod paper;
+mod output;
+mod paper;
 mod planning;
 pub mod render;
 mod report;
 pub mod robustness;
 mod runner;
-pub mod stats;
+mod stats;
 mod stream;
 mod tables;
-pub mod which_model;
+mod which_model;
 
-pub use figures::{scenario_svg, trajectory_csv, trajectory_svg, view_box};
-pub use output::{
-    begin_set, prepare_output_dir, write_atomic, write_manifest, AtomicFile, ManifestFile,
-    OutputError, MANIFEST,
-};
+pub use figures::{scenario_svg, trajectory_csv, trajectory_svg};
+pub use output::{begin_set, write_atomic, write_manifest, AtomicFile, OutputError, MANIFEST};
 pub use planning::{
-    plan_initial, planner_quality, stage2_quality, InitialPlan, PlannerQuality, QualityEntry,
-    QualityRow,
+    plan_initial, planner_quality, InitialPlan, PlannerQuality, QualityEntry, QualityRow,
 };
-pub use report::{animation, report_markdown, table_chart, write_figures, Figure};
+pub use report::{report_markdown, write_figures, Figure};
 pub use runner::{
-    initial_setup, make_policy, run_all, run_one, run_recorded, run_scenario, run_seed,
-    run_with_seed, BoxedPolicy, RunError, RunResult, RunSet,
+    initial_setup, run_all, run_one, run_seed, run_with_seed, RunError, RunResult, RunSet,
 };
-pub use shepherd_scenario::{
-    builtin, FieldKind, FieldSpec, FlockSpec, GoalRadiusRule, GoalSpec, Issue, PolicyKind,
-    Scenario, ScenarioError, MAX_COORD, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_RUNS, MAX_SEED,
-    MAX_SHEEP, MAX_STEPS,
-};
+pub use shepherd_scenario as scenario;
+pub use shepherd_scenario::{PolicyKind, Scenario, ScenarioError};
 pub use stats::StepStats;
-pub use stream::{CsvTrajectoryWriter, THINNED_FRAMES, THINNED_POINTS};
+pub use stream::CsvTrajectoryWriter;
 pub use tables::{
-    run_tables, table1_plan, table1_plan_for, table2_other_pace_plan, table2_paced_plan,
-    table2_plan, table2_plan_for, ExperimentError, ReproTable, TableCell, TablePlan, TableRow,
+    run_tables, table1_plan, table2_other_pace_plan, table2_plan, ExperimentError, ReproTable,
+    TableCell, TablePlan, TableRow,
 };

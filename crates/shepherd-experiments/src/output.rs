@@ -159,7 +159,7 @@ pub fn write_manifest(
 }
 
 /// Creates `dir` (and its parents) and proves that files can be created in it.
-pub fn prepare_output_dir(dir: &Path) -> Result<(), OutputError> {
+pub(crate) fn prepare_output_dir(dir: &Path) -> Result<(), OutputError> {
     fs::create_dir_all(dir).map_err(|e| OutputError::new(dir, e))?;
     let probe = dir.join(format!(".shepherd-probe-{}", std::process::id()));
     fs::write(&probe, b"").map_err(|e| OutputError::new(dir, e))?;

@@ -23,7 +23,7 @@ const fn cell(best: f64, mean: f64, std: f64) -> PaperCell {
 }
 
 /// One row of Table 1: `(N, UNSWDST, Strömbom)`.
-pub const TABLE1: [(usize, PaperCell, PaperCell); 3] = [
+pub(crate) const TABLE1: [(usize, PaperCell, PaperCell); 3] = [
     (10, cell(370.0, 410.4, 33.86), cell(512.0, 732.5, 112.81)),
     (50, cell(373.0, 376.3, 3.49), cell(391.0, 447.1, 30.61)),
     (100, cell(368.0, 371.6, 1.80), cell(372.0, 378.9, 6.20)),
@@ -32,7 +32,7 @@ pub const TABLE1: [(usize, PaperCell, PaperCell); 3] = [
 /// One row of Table 2: `(layout, N as printed, UNSWDST, UNSWDST1)`.
 ///
 /// The last block prints N = 60 where the text says 80; we keep the printed value.
-pub const TABLE2: [(&str, usize, PaperCell, PaperCell); 9] = [
+pub(crate) const TABLE2: [(&str, usize, PaperCell, PaperCell); 9] = [
     (
         "6 small",
         20,

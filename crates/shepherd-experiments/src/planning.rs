@@ -3,13 +3,13 @@
 
 use crate::render::{extent, Palette, SvgCanvas};
 use crate::runner::initial_setup;
-use shepherd_scenario::Scenario;
 use crate::tables::{aligned, column_widths, ExperimentError};
 use rand::SeedableRng;
 use shepherd_flock::{ChaCha8Rng, Circle, HerdingPolicy, Simulation, Vec2};
 use shepherd_planning::{
     exact_shortest_path, plan_stage2, ExactError, ExactPath, PlanReport, PlanStage, Unswdst1Policy,
 };
+use shepherd_scenario::Scenario;
 
 /// A stage-1 or stage-2 plan on a scenario's initial state, and the exact optimum.
 #[derive(Debug, Clone, PartialEq)]
@@ -366,14 +366,6 @@ impl PlannerQuality {
     }
 }
 
-/// [`planner_quality`] of stage 2 (the table issue 4's 3 % target is judged on).
-///
-/// # Errors
-/// As [`planner_quality`].
-pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
-    planner_quality(PlanStage::Stage2, seeds)
-}
-
 /// The planner quality of `stage` on each Table 2 layout: for run seeds `0..seeds` of the
 /// layout file (its `n`, its `[planner]` settings), the problem UNSWDST1 would solve at the
 /// initial state ([`plan_initial`]) and its exact optimum. Parallel over rayon's pool,
@@ -443,7 +435,7 @@ mod tests {
 
     #[test]
     fn stage2_quality_has_every_seed_and_no_feasible_path_beats_the_optimum() {
-        let q = stage2_quality(20).unwrap();
+        let q = planner_quality(PlanStage::Stage2, 20).unwrap();
         assert_eq!(q.rows.len(), 3);
         for row in &q.rows {
             assert_eq!(row.entries.len(), 20, "{}", row.layout);
@@ -465,7 +457,7 @@ mod tests {
         assert_eq!(text.lines().count(), 2 + 3);
         assert!(q.to_markdown().contains("| 13 large |"));
         // Deterministic.
-        assert_eq!(stage2_quality(20).unwrap(), q);
+        assert_eq!(planner_quality(PlanStage::Stage2, 20).unwrap(), q);
     }
 
     #[test]

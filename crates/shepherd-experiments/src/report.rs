@@ -1,15 +1,15 @@
 //! The report of `shepherd reproduce`: figures (SVG, one GIF) and `report.md`.
 
-use shepherd_scenario::builtin;
 use crate::figures::{scenario_svg, trajectory_points, trajectory_svg, view_box};
 use crate::output::{prepare_output_dir, write_atomic};
 use crate::planning::{plan_initial, PlannerQuality};
 use crate::render::{Animation, AnimationFrame, BarChart, BarGroup, BarValue};
 use crate::runner::{initial_setup, run_recorded, run_seed};
-use shepherd_scenario::{PolicyKind, Scenario};
 use crate::tables::{ExperimentError, ReproTable};
 use shepherd_flock::{RunOutcome, Simulation, Trajectory};
 use shepherd_planning::{PlanStage, Unswdst1Policy};
+use shepherd_scenario::builtin;
+use shepherd_scenario::{PolicyKind, Scenario};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -39,7 +39,7 @@ fn put(
 
 /// The chart of one table: mean steps with ± std bars per row, ours beside the paper's for
 /// each policy.
-pub fn table_chart(table: &ReproTable) -> BarChart {
+pub(crate) fn table_chart(table: &ReproTable) -> BarChart {
     let series = table
         .policies
         .iter()
@@ -120,7 +120,7 @@ fn trajectory_figure(
 }
 
 /// The animation of a trajectory, one frame every `every` steps (and the last).
-pub fn animation(
+pub(crate) fn animation(
     scenario: &Scenario,
     traj: &Trajectory,
     path: Vec<shepherd_flock::Vec2>,

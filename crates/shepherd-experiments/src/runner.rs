@@ -1,7 +1,6 @@
 //! Running scenarios: one run from its seed, and many runs in parallel over the cores with
 //! results that are identical, bit for bit, whatever the number of threads.
 
-use shepherd_scenario::{PolicyKind, Scenario};
 use crate::stats::StepStats;
 use rand::SeedableRng;
 use rayon::prelude::*;
@@ -11,6 +10,7 @@ use shepherd_flock::{
     Simulation, StrombomPolicy, Trajectory, UnswdstPolicy,
 };
 use shepherd_planning::{Navigated, Unswdst1Policy};
+use shepherd_scenario::{PolicyKind, Scenario};
 
 /// RNG stream used to spawn the flock (the simulation uses streams 0–2 of the same seed).
 const STREAM_SPAWN: u64 = 3;
@@ -54,7 +54,7 @@ impl RunError {
 }
 
 /// A boxed policy that can be sent to a worker thread.
-pub type BoxedPolicy = Box<dyn HerdingPolicy + Send>;
+pub(crate) type BoxedPolicy = Box<dyn HerdingPolicy + Send>;
 
 /// A fresh policy of the scenario's kind, with its settings.
 ///
@@ -63,7 +63,7 @@ pub type BoxedPolicy = Box<dyn HerdingPolicy + Send>;
 ///
 /// # Errors
 /// Invalid planner settings (caught earlier by [`Scenario::validate`]).
-pub fn make_policy(scenario: &Scenario) -> Result<BoxedPolicy, RunError> {
+pub(crate) fn make_policy(scenario: &Scenario) -> Result<BoxedPolicy, RunError> {
     // A reactive policy is wrapped only when the scenario asks for navigation, so that its
     // published behaviour is the plain policy's, bit for bit.
     let steered = |p: BoxedPolicy| match &scenario.navigation {
@@ -173,7 +173,7 @@ pub fn run_with_seed<R: Recorder + ?Sized>(
 ///
 /// # Errors
 /// As [`run_one`].
-pub fn run_recorded(
+pub(crate) fn run_recorded(
     scenario: &Scenario,
     index: usize,
 ) -> Result<(RunResult, Trajectory), RunError> {
@@ -249,15 +249,6 @@ pub fn run_all(
         .zip(per)
         .map(|(sc, rs)| RunSet::new(sc, rs))
         .collect())
-}
-
-/// Runs every run of one scenario in parallel; see [`run_all`].
-///
-/// # Errors
-/// As [`run_all`].
-pub fn run_scenario(scenario: &Scenario) -> Result<RunSet, RunError> {
-    let mut sets = run_all(std::slice::from_ref(scenario), &|| {})?;
-    Ok(sets.remove(0))
 }
 
 #[cfg(test)]
@@ -347,7 +338,10 @@ mod tests {
 
     #[test]
     fn progress_is_called_once_per_run() {
-        let s = shepherd_scenario::builtin::table1().unwrap().with_n(5).with_runs(4);
+        let s = shepherd_scenario::builtin::table1()
+            .unwrap()
+            .with_n(5)
+            .with_runs(4);
         let count = std::sync::atomic::AtomicUsize::new(0);
         run_all(&[s.clone(), s], &|| {
             count.fetch_add(1, std::sync::atomic::Ordering::Relaxed);

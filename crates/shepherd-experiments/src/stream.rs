@@ -7,12 +7,12 @@ use shepherd_flock::{AgentKind, Frame, Recorder, Trajectory, TrajectoryFrame};
 use std::io::{self, Write};
 
 /// The most frames the thinned copy for the figure keeps.
-pub const THINNED_FRAMES: usize = 1024;
+pub(crate) const THINNED_FRAMES: usize = 1024;
 
 /// The thinned copy keeps at most about this many positions (1 MiB): at N = 1000, 65 frames, so
 /// the copy is small beside the run's own memory whatever the number of steps (measured: see
 /// the CLI README).
-pub const THINNED_POINTS: usize = 65_536;
+pub(crate) const THINNED_POINTS: usize = 65_536;
 
 /// Writes every `every`-th frame (and always the last one, at [`finish`](Self::finish)) as CSV
 /// rows `step,agent,kind,x,y` through the `csv` crate, and keeps a thinned copy for figures:

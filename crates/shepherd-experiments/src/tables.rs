@@ -1,14 +1,14 @@
 //! The paper's tables: which scenarios they run, and their rendering (text in the paper's
 //! layout with the paper's values beside ours, Markdown, JSON, and every run as CSV).
 
-use shepherd_scenario::builtin::{self, PaperModel};
 use crate::paper::{self, PaperCell};
 use crate::runner::{run_all, RunError, RunSet};
-use shepherd_scenario::{PolicyKind, Scenario, ScenarioError};
 use crate::stats::StepStats;
 use serde::Serialize;
 use shepherd_flock::SuccessCriterion;
 use shepherd_planning::Stage1Pace;
+use shepherd_scenario::builtin::{self, PaperModel};
+use shepherd_scenario::{PolicyKind, Scenario, ScenarioError};
 use std::fmt::Write as _;
 
 /// Why an experiment failed.
@@ -187,24 +187,13 @@ fn cap_text(s: &Scenario) -> String {
     }
 }
 
-/// Table 1: Strömbom vs UNSWDST, obstacle-free (`configs/table1.toml`), N = 10, 50, 100, with
-/// `runs` runs per cell (default: the file's, the paper's 10).
+/// Table 1: Strömbom vs UNSWDST, obstacle-free, N = 10, 50, 100, with `runs` runs per cell
+/// (default: the file's, the paper's 10), under `model` (`configs/table1.toml` or
+/// `configs/authors/table1.toml`); the ids of the authors' tables start with `authors-`.
 ///
 /// # Errors
 /// The embedded scenario does not load.
-pub fn table1_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
-    table1_plan_for(PaperModel::Strombom, runs)
-}
-
-/// Table 1 under `model` (`configs/table1.toml` or `configs/authors/table1.toml`); the ids of
-/// the authors' tables start with `authors-`.
-///
-/// # Errors
-/// The embedded scenario does not load.
-pub fn table1_plan_for(
-    model: PaperModel,
-    runs: Option<usize>,
-) -> Result<TablePlan, ExperimentError> {
+pub fn table1_plan(model: PaperModel, runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
     let base = builtin::table1_for(model)?;
     let prefix = model.id_prefix();
     let runs = runs.unwrap_or(base.runs);
@@ -265,32 +254,24 @@ pub fn table1_plan_for(
     })
 }
 
-/// Table 2: UNSWDST vs UNSWDST1 among obstacles (`configs/table2-*.toml`), the paper's nine
-/// rows (N as printed, including the last block's 60), with `runs` runs per cell (default:
-/// the files', the paper's 20).
+/// Table 2 (the three obstacle layouts, N = 20, the three policies) under `model`, with the
+/// UNSWDST1 settings of its config files (for the authors' model: the one-sample-per-step
+/// stage-1 pace; see `configs/authors/`), with `runs` runs per cell (default: the files', the
+/// paper's 20).
 ///
 /// # Errors
 /// An embedded scenario does not load.
-pub fn table2_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
-    table2_variant(PaperModel::Strombom, runs, false)
-}
-
-/// Table 2 under `model`, with the UNSWDST1 settings of its config files (for the authors'
-/// model: the one-sample-per-step stage-1 pace; see `configs/authors/`).
-///
-/// # Errors
-/// As [`table2_plan`].
-pub fn table2_plan_for(
-    model: PaperModel,
-    runs: Option<usize>,
-) -> Result<TablePlan, ExperimentError> {
+pub fn table2_plan(model: PaperModel, runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
     table2_variant(model, runs, false)
 }
 
 /// Table 2's UNSWDST1 column under `model` again with the other stage-1 pace than its config
-/// files': for Strömbom's parameters [`table2_paced_plan`]; for the authors' model the dog
-/// walking its stage-1 path at its speed (`stage1_pace = "dog_step"`, id
-/// `authors-table2-dog-step`).
+/// files': for Strömbom's parameters its dog stepping onto one of the stage-1 path's samples
+/// per simulation step (`[planner] stage1_pace = "one_sample_per_step"`, the literal reading of
+/// the paper's "the shepherd traverses the way-points generated"; see shepherd-planning's
+/// README; not the paper's table: printed beside it because the paper's best UNSWDST1 step
+/// counts match this reading); for the authors' model the dog walking its stage-1 path at its
+/// speed (`stage1_pace = "dog_step"`, id `authors-table2-dog-step`).
 ///
 /// # Errors
 /// As [`table2_plan`].
@@ -299,18 +280,6 @@ pub fn table2_other_pace_plan(
     runs: Option<usize>,
 ) -> Result<TablePlan, ExperimentError> {
     table2_variant(model, runs, true)
-}
-
-/// Table 2's rows with UNSWDST1 alone, its dog stepping onto one of the stage-1 path's samples
-/// per simulation step (`[planner] stage1_pace = "one_sample_per_step"`, the literal reading of
-/// the paper's "the shepherd traverses the way-points generated"; see shepherd-planning's
-/// README). Not the paper's table: printed beside it because the paper's best UNSWDST1 step
-/// counts match this reading.
-///
-/// # Errors
-/// As [`table2_plan`].
-pub fn table2_paced_plan(runs: Option<usize>) -> Result<TablePlan, ExperimentError> {
-    table2_variant(PaperModel::Strombom, runs, true)
 }
 
 /// `variant`: UNSWDST1 alone, with the stage-1 pace flipped from the config files'.
@@ -661,7 +630,7 @@ mod tests {
     use super::*;
 
     fn small_table1() -> ReproTable {
-        let plan = table1_plan(Some(2)).unwrap();
+        let plan = table1_plan(PaperModel::Strombom, Some(2)).unwrap();
         assert_eq!(plan.total_runs(), 3 * 2 * 2);
         run_tables(vec![plan], &|| {}).unwrap().remove(0)
     }
@@ -713,7 +682,7 @@ mod tests {
 
     #[test]
     fn table2_plan_has_the_papers_nine_rows_and_both_policies() {
-        let plan = table2_plan(None).unwrap();
+        let plan = table2_plan(PaperModel::Strombom, None).unwrap();
         assert_eq!(plan.id(), "table2");
         let scenarios = plan.scenarios();
         assert_eq!(scenarios.len(), 9 * 2);
@@ -731,13 +700,18 @@ mod tests {
             .obstacles
             .iter()
             .all(|o| (o.radius - 10.0).abs() < 1e-12));
-        assert_eq!(table2_plan(Some(3)).unwrap().total_runs(), 9 * 2 * 3);
+        assert_eq!(
+            table2_plan(PaperModel::Strombom, Some(3))
+                .unwrap()
+                .total_runs(),
+            9 * 2 * 3
+        );
     }
 
     #[test]
     fn paced_variant_runs_unswdst1_alone_with_the_pace_on_the_same_seeds() {
-        let plain = table2_plan(None).unwrap();
-        let paced = table2_paced_plan(None).unwrap();
+        let plain = table2_plan(PaperModel::Strombom, None).unwrap();
+        let paced = table2_other_pace_plan(PaperModel::Strombom, None).unwrap();
         assert_eq!(paced.table.id, "table2-paced");
         assert_eq!(paced.table.policies, vec![PolicyKind::Unswdst1]);
         assert_eq!(paced.rows.len(), 9);

@@ -13,7 +13,7 @@ use std::f64::consts::PI;
 /// The mean speed (units per step) of the GCM of a compact flock of 20 driven by UNSWDST in an
 /// open field towards a goal 300 away, over steps 50–150 (after the dog has reached the flock,
 /// long before the goal). Deterministic (seed 1).
-pub fn driving_speed(params: &ModelParams) -> f64 {
+pub(crate) fn driving_speed(params: &ModelParams) -> f64 {
     let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
     let Ok(sheep) = spawn_uniform(20, Vec2::splat(298.0), Vec2::splat(302.0), &[], &mut rng) else {
         return f64::NAN;
@@ -46,7 +46,7 @@ pub fn driving_speed(params: &ModelParams) -> f64 {
 /// The shortest walk from a point `d` from a circle's centre to the far side of the circle
 /// (radius `r < d`), staying outside it: the tangent, then the arc to the diametrically
 /// opposite point.
-pub fn walk_round(d: f64, r: f64) -> f64 {
+pub(crate) fn walk_round(d: f64, r: f64) -> f64 {
     (d * d - r * r).sqrt() + r * (PI - (r / d).acos())
 }
 
@@ -54,7 +54,11 @@ pub fn walk_round(d: f64, r: f64) -> f64 {
 /// origin, the flock's centre at (80, 80)): the dog walks round the `r_s` circle of a flock
 /// gathered at its centre at `dog_step`, then the flock is driven `|GCM| − goal radius` at
 /// `speed`. Returns `(stage 1, stage 2)` steps.
-pub fn unswdst1_lower_bound(params: &ModelParams, speed: f64, goal_radius: f64) -> (f64, f64) {
+pub(crate) fn unswdst1_lower_bound(
+    params: &ModelParams,
+    speed: f64,
+    goal_radius: f64,
+) -> (f64, f64) {
     let d = Vec2::splat(80.0).length();
     let walk = walk_round(d, params.sheep_dog_range);
     (walk / params.dog_step, (d - goal_radius) / speed)
@@ -62,7 +66,7 @@ pub fn unswdst1_lower_bound(params: &ModelParams, speed: f64, goal_radius: f64) 
 
 /// How many of `table`'s means lie within `tol` (relative) of the paper's, of how many cells
 /// have both, and the cells that miss as `"labels policy ratio"`.
-pub fn means_within(table: &ReproTable, tol: f64) -> (usize, usize, Vec<String>) {
+pub(crate) fn means_within(table: &ReproTable, tol: f64) -> (usize, usize, Vec<String>) {
     let mut hit = 0;
     let mut all = 0;
     let mut misses = Vec::new();

@@ -1,10 +1,10 @@
 //! The committed Table 2 obstacle layouts are what the generator (`layout::generate`, printed
 //! by `examples/table2_layouts.rs`) produces, and satisfy its rules.
 
-use shepherd_experiments::builtin::{table2, TABLE2_LAYOUTS};
 use shepherd_experiments::layout::{
     check_layout, generate, min_gap, on_route, LayoutSpec, OPENING, TABLE2_LAYOUT_SPECS,
 };
+use shepherd_experiments::scenario::builtin::{table2, TABLE2_LAYOUTS};
 use shepherd_flock::{Circle, Vec2};
 
 #[test]

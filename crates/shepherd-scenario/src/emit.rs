@@ -73,9 +73,9 @@ impl Scenario {
         };
         let mut text =
             toml::to_string(&file).unwrap_or_else(|e| format!("# cannot serialise: {e}\n"));
-        // `[model]` by hand, each value inline (`neighbours = { count = 5 }`): the serialiser
-        // would write a nested value as a `[model.neighbours]` sub-table, which the key-by-key
-        // reader of `[model]` does not take.
+        // `[model]` by hand, each value inline (`neighbours = { count = 5 }`), so that the
+        // section stays one block of `key = value` lines (the reader takes a
+        // `[model.neighbours]` sub-table too; tested).
         if !model.is_empty() {
             text.push_str("\n[model]\n");
             for (k, v) in &model {
@@ -143,4 +143,3 @@ struct OutObstacle {
 fn arr(p: Vec2) -> [f64; 2] {
     [p.x, p.y]
 }
-

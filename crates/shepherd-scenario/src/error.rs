@@ -11,7 +11,11 @@ use std::sync::Arc;
 /// when the file could not be read, [`source`](std::error::Error::source) is the
 /// [`std::io::Error`].
 #[derive(Debug, Clone)]
-pub struct ScenarioError {
+pub struct ScenarioError(Box<Inner>);
+
+/// Boxed: a `Result<_, ScenarioError>` stays one pointer wide on the error side.
+#[derive(Debug, Clone)]
+struct Inner {
     origin: String,
     line: Option<usize>,
     field: String,
@@ -38,14 +42,14 @@ impl ScenarioError {
         hint: impl Into<String>,
         source: Option<std::io::Error>,
     ) -> Self {
-        Self {
+        Self(Box::new(Inner {
             origin: origin.into(),
             line: None,
             field: String::new(),
             message: message.into(),
             hint: hint.into(),
             kind: ErrorKind::Io(source.map(Arc::new)),
-        }
+        }))
     }
 
     /// Text that is not TOML or not the format.
@@ -56,14 +60,14 @@ impl ScenarioError {
         message: impl Into<String>,
         hint: impl Into<String>,
     ) -> Self {
-        Self {
+        Self(Box::new(Inner {
             origin: origin.into(),
             line,
             field: field.into(),
             message: message.into(),
             hint: hint.into(),
             kind: ErrorKind::Syntax,
-        }
+        }))
     }
 
     /// A value that is out of range or contradicts another.
@@ -74,71 +78,70 @@ impl ScenarioError {
         message: impl Into<String>,
         hint: impl Into<String>,
     ) -> Self {
-        Self {
-            kind: ErrorKind::Invalid,
-            ..Self::syntax(origin, line, field, message, hint)
-        }
+        let mut e = Self::syntax(origin, line, field, message, hint);
+        e.0.kind = ErrorKind::Invalid;
+        e
     }
 
     /// The same error with the echoed text cut to a readable, one-line length.
-    pub(crate) fn clipped(self) -> Self {
+    pub(crate) fn clipped(mut self) -> Self {
         use crate::diagnostics::clip;
-        Self {
-            message: clip(&self.message),
-            hint: clip(&self.hint),
-            field: clip(&self.field),
-            ..self
-        }
+        let e = &mut self.0;
+        e.message = clip(&e.message);
+        e.hint = clip(&e.hint);
+        e.field = clip(&e.field);
+        self
     }
 
     /// The file (or origin name) the scenario came from.
     pub fn origin(&self) -> &str {
-        &self.origin
+        &self.0.origin
     }
     /// The 1-based line the problem is on, when known.
     pub fn line(&self) -> Option<usize> {
-        self.line
+        self.0.line
     }
     /// The dotted field path (`flock.n`, `obstacles[2].radius`), empty for a file-level error.
     pub fn field(&self) -> &str {
-        &self.field
+        &self.0.field
     }
     /// What is wrong.
     pub fn message(&self) -> &str {
-        &self.message
+        &self.0.message
     }
     /// How to fix it.
     pub fn hint(&self) -> &str {
-        &self.hint
+        &self.0.hint
     }
     /// Whether the file could not be read at all (as opposed to read but rejected).
     pub fn is_io(&self) -> bool {
-        matches!(self.kind, ErrorKind::Io(_))
+        matches!(self.0.kind, ErrorKind::Io(_))
     }
     /// Whether the file is not valid TOML or does not match the format (unknown key, wrong
     /// type, missing key), as opposed to a value that failed validation.
     pub fn is_syntax(&self) -> bool {
-        matches!(self.kind, ErrorKind::Syntax)
+        matches!(self.0.kind, ErrorKind::Syntax)
     }
     /// Whether the file matched the format but a value failed validation.
     pub fn is_invalid(&self) -> bool {
-        matches!(self.kind, ErrorKind::Invalid)
+        matches!(self.0.kind, ErrorKind::Invalid)
     }
 }
 
 impl fmt::Display for ScenarioError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.origin)?;
-        if let Some(line) = self.line {
+        let e = &self.0;
+        write!(f, "{}", e.origin)?;
+        if let Some(line) = e.line {
             write!(f, ":{line}")?;
         }
         write!(f, ": ")?;
-        if !self.field.is_empty() {
-            write!(f, "{}: ", self.field)?;
+        if !e.field.is_empty() {
+            write!(f, "{}: ", e.field)?;
         }
-        write!(f, "{}", self.message)?;
-        if !self.hint.is_empty() {
-            write!(f, " ({})", self.hint)?;
+        write!(f, "{}", e.message)?;
+        if !e.hint.is_empty() {
+            write!(f, " ({})", e.hint)?;
         }
         Ok(())
     }
@@ -146,7 +149,7 @@ impl fmt::Display for ScenarioError {
 
 impl std::error::Error for ScenarioError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match &self.kind {
+        match &self.0.kind {
             ErrorKind::Io(Some(e)) => Some(e.as_ref()),
             _ => None,
         }

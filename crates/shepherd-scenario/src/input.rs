@@ -20,10 +20,16 @@ use toml::Spanned;
 /// names the line and byte of the first invalid byte), checked before it is read.
 fn read_config(path: &Path, origin: &str) -> Result<String, ScenarioError> {
     let too_big = |message: String| {
-        ScenarioError::io(origin, message, "give the path of a .toml scenario file", None)
+        ScenarioError::io(
+            origin,
+            message,
+            "give the path of a .toml scenario file",
+            None,
+        )
     };
-    let unreadable =
-        |e: std::io::Error| ScenarioError::io(origin, "cannot read the file", "check the path", Some(e));
+    let unreadable = |e: std::io::Error| {
+        ScenarioError::io(origin, "cannot read the file", "check the path", Some(e))
+    };
     let meta = std::fs::metadata(path).map_err(unreadable)?;
     if !meta.is_file() {
         return Err(too_big("is not a regular file".into()));
@@ -202,7 +208,6 @@ struct FileObstacle {
     center: Point,
     radius: Spanned<f64>,
 }
-
 
 fn v2(p: &Point) -> Vec2 {
     let [x, y] = p.get_ref().0;

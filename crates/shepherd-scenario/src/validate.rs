@@ -19,7 +19,11 @@ pub struct Issue {
 }
 
 impl Issue {
-    pub(crate) fn new(field: impl Into<String>, message: impl Into<String>, hint: impl Into<String>) -> Self {
+    pub(crate) fn new(
+        field: impl Into<String>,
+        message: impl Into<String>,
+        hint: impl Into<String>,
+    ) -> Self {
         Self {
             field: field.into(),
             message: message.into(),
@@ -34,9 +38,7 @@ impl fmt::Display for Issue {
     }
 }
 
-
 impl Scenario {
-
     /// Checks every value; the first problem found is returned.
     ///
     /// # Errors
@@ -463,4 +465,3 @@ fn positive(field: &str, v: f64) -> Result<(), Issue> {
         Ok(())
     }
 }
-

@@ -55,26 +55,26 @@ use shepherd_flock::{Circle, Vec2};
 use shepherd_planning::exact_shortest_path;
 
 /// An obstacle's boundary keeps at least this far from the spawn box `[60, 100]²`.
-pub const SPAWN_GAP: f64 = 5.0;
+pub(crate) const SPAWN_GAP: f64 = 5.0;
 /// An obstacle's boundary keeps at least this far from the goal circle (radius 15).
-pub const GOAL_GAP: f64 = 2.0;
+pub(crate) const GOAL_GAP: f64 = 2.0;
 /// The dog's start is outside every obstacle grown by this much.
-pub const DOG_GAP: f64 = 2.0;
+pub(crate) const DOG_GAP: f64 = 2.0;
 /// Obstacle centres lie in `[CENTRE_MIN, CENTRE_MAX]²`.
-pub const CENTRE_MIN: f64 = -10.0;
+pub(crate) const CENTRE_MIN: f64 = -10.0;
 /// See [`CENTRE_MIN`].
-pub const CENTRE_MAX: f64 = FIELD + 10.0;
+pub(crate) const CENTRE_MAX: f64 = FIELD + 10.0;
 /// The solvability check's clearance: the flock's corridor is at least twice this wide.
-pub const CORRIDOR_CLEARANCE: f64 = 10.0;
+pub(crate) const CORRIDOR_CLEARANCE: f64 = 10.0;
 /// The smallest gap between two obstacles of the dense and clustered classes: the dog's body
 /// (the model's agents are points; 1 is the length unit of the model's ranges, the dog's
 /// nominal size).
-pub const DOG_BODY: f64 = 1.0;
+pub(crate) const DOG_BODY: f64 = 1.0;
 /// Rejected candidates before an obstacle is dropped.
-pub const PLACEMENT_ATTEMPTS: usize = 400;
+pub(crate) const PLACEMENT_ATTEMPTS: usize = 400;
 
 /// Where the solvability check starts: the spawn box's centre.
-pub fn spawn_centre() -> Vec2 {
+pub(crate) fn spawn_centre() -> Vec2 {
     (SPAWN_MIN + SPAWN_MAX) / 2.0
 }
 
@@ -355,7 +355,7 @@ impl Placer<'_> {
 ///
 /// # Errors
 /// The first rule `c` breaks, in words.
-pub fn check_obstacle(c: Circle, others: &[Circle], min_gap: f64) -> Result<(), String> {
+pub(crate) fn check_obstacle(c: Circle, others: &[Circle], min_gap: f64) -> Result<(), String> {
     let (p, r) = (c.center, c.radius);
     if !(p.x >= CENTRE_MIN && p.x <= CENTRE_MAX && p.y >= CENTRE_MIN && p.y <= CENTRE_MAX) {
         return Err(format!(
@@ -382,7 +382,7 @@ pub fn check_obstacle(c: Circle, others: &[Circle], min_gap: f64) -> Result<(), 
 
 /// Whether a flock can get from the spawn box's centre to the goal's centre keeping
 /// [`CORRIDOR_CLEARANCE`] from every obstacle.
-pub fn solvable(obstacles: &[Circle]) -> bool {
+pub(crate) fn solvable(obstacles: &[Circle]) -> bool {
     exact_shortest_path(spawn_centre(), ORIGIN, obstacles, CORRIDOR_CLEARANCE).is_ok()
 }
 
@@ -391,7 +391,8 @@ pub fn solvable(obstacles: &[Circle]) -> bool {
 ///
 /// # Errors
 /// The first rule the layout breaks, in words.
-pub fn check_random_layout(l: &RandomLayout) -> Result<(), String> {
+#[cfg(test)]
+pub(crate) fn check_random_layout(l: &RandomLayout) -> Result<(), String> {
     let class = l.class;
     if class != LayoutClass::of_index(l.index) {
         return Err(format!("{}: class {class} for index {}", l.name, l.index));

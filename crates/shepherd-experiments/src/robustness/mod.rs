@@ -20,22 +20,23 @@
 //! `shepherd robustness [--size ci|full] …` runs it from the command line and writes
 //! `robustness.md` and `robustness.json`.
 
-pub mod layouts;
+mod layouts;
 mod render;
 mod report;
-pub mod stall;
+mod stall;
 mod suite;
 #[cfg(test)]
 mod tests;
 
-pub use layouts::{check_random_layout, random_layout, random_layouts, LayoutClass, RandomLayout};
-pub use render::{acceptance_markdown, suite_markdown, summary_markdown, LISTED_RUNS};
+#[cfg(test)]
+use layouts::check_random_layout;
+pub use layouts::{random_layout, random_layouts, LayoutClass, RandomLayout};
+pub use render::{acceptance_markdown, suite_markdown, summary_markdown};
 pub use report::{
-    Acceptance, Aggregate, EntryInfo, LayoutRow, RunRecord, Shortfall, SpecInfo, SuiteReport,
-    Total, ACCEPTANCE_BASELINE, ACCEPTANCE_ENTRY, ACCEPTANCE_SUCCESS_PCT,
+    Acceptance, Aggregate, EntryInfo, LayoutRow, RunRecord, Shortfall, SpecInfo, SuiteReport, Total,
 };
 pub use stall::{StallMeter, StallReport};
 pub use suite::{
     base_scenario, layout_scenario, run_suite, suite_run_seed, ScenarioPatch, SuiteEntry,
-    SuiteError, SuiteSpec, DEFAULT_BASE_SEED, MAX_SUITE_RUNS, STALL_LIMIT,
+    SuiteError, SuiteSpec, DEFAULT_BASE_SEED, STALL_LIMIT,
 };

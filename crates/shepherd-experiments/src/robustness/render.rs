@@ -9,7 +9,7 @@ use super::report::{
 use std::fmt::Write as _;
 
 /// At most this many failed or stalled runs are listed per entry (the JSON has every run).
-pub const LISTED_RUNS: usize = 30;
+pub(crate) const LISTED_RUNS: usize = 30;
 
 fn mean(m: Option<f64>) -> String {
     m.map_or_else(|| "–".into(), |m| format!("{m:.1}"))

@@ -10,11 +10,11 @@ use serde::{Deserialize, Serialize};
 use shepherd_flock::{ModelKind, Vec2};
 
 /// The entry the acceptance checks are about.
-pub const ACCEPTANCE_ENTRY: &str = "unswdst1";
+pub(crate) const ACCEPTANCE_ENTRY: &str = "unswdst1";
 /// The entry it must do at least as well as on every layout.
-pub const ACCEPTANCE_BASELINE: &str = "unswdst";
+pub(crate) const ACCEPTANCE_BASELINE: &str = "unswdst";
 /// Its required overall success rate, in %.
-pub const ACCEPTANCE_SUCCESS_PCT: f64 = 99.0;
+pub(crate) const ACCEPTANCE_SUCCESS_PCT: f64 = 99.0;
 
 /// One run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

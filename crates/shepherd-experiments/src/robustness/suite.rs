@@ -4,11 +4,12 @@
 use super::layouts::{random_layouts, RandomLayout};
 use super::report::{RunRecord, SuiteReport};
 use super::stall::StallMeter;
-use shepherd_scenario::builtin::{table2_for, PaperModel};
-use crate::{run_seed, run_with_seed, PolicyKind, RunError, Scenario, ScenarioError, MAX_SHEEP};
+use crate::{run_seed, run_with_seed, PolicyKind, RunError, Scenario, ScenarioError};
 use rayon::prelude::*;
 use shepherd_flock::ModelKind;
 use shepherd_planning::NavigationConfig;
+use shepherd_scenario::builtin::{table2_for, PaperModel};
+use shepherd_scenario::MAX_SHEEP;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 
@@ -19,7 +20,7 @@ pub const DEFAULT_BASE_SEED: u64 = 16;
 pub const STALL_LIMIT: u64 = 50;
 /// The most runs one suite may have (layouts × N × entries × seeds): its records are held in
 /// memory (≈ 100 bytes each).
-pub const MAX_SUITE_RUNS: usize = 1_000_000;
+pub(crate) const MAX_SUITE_RUNS: usize = 1_000_000;
 
 /// A change to a suite entry's scenario, applied after the suite set its obstacles, `N`,
 /// policy and model (e.g. another `planner` setting).

@@ -1,7 +1,7 @@
 //! Scenario files as an adversarial user writes them (the hardening issue's cases): each gets a
 //! one-line error naming the file, the line and the field, or the documented behaviour.
 
-use shepherd_experiments::{Scenario, ScenarioError, MAX_FILE_BYTES};
+use shepherd_scenario::{Scenario, ScenarioError, MAX_FILE_BYTES};
 
 const GOOD: &str = r#"
 name = "t"
