@@ -68,6 +68,7 @@ mod emit;
 mod error;
 mod input;
 mod schema;
+mod sections;
 #[cfg(test)]
 mod tests;
 mod validate;
