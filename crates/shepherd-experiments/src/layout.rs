@@ -4,11 +4,11 @@
 //! rules).
 //!
 //! # Rules
-//! With `R = f(20) + pad ≈ 19.74` ([`flock_radius`]), the stage-2 flock radius the UNSWDST1
+//! With `R = f(20) + pad ≈ 19.74` (`flock_radius`), the stage-2 flock radius the UNSWDST1
 //! policy uses for the smallest Table-2 flock (`f(N) = r_a N^(2/3)`, pad = the obstacles'
 //! repulsion range):
 //! - every obstacle lies inside the field `[0, 200]²` (13 large: its centre does);
-//! - its boundary keeps [`SPAWN_CLEARANCE`] from the spawn box `[60, 100]²` (no sheep is
+//! - its boundary keeps `SPAWN_CLEARANCE` from the spawn box `[60, 100]²` (no sheep is
 //!   repelled at spawn);
 //! - the gap between its boundary and the goal region (radius 15) is at least `2 R`
 //!   ([`LayoutSpec::goal_clearance`]): the flock passes between them and reaches the goal from
@@ -22,7 +22,7 @@
 //!   removes the slivers, not the DE's trouble: `shepherd reproduce`'s stage-2 quality table
 //!   still shows the DE missing 10-wide passages the optimum takes;
 //! - at least [`LayoutSpec::on_route`] obstacles lie across the straight route from the spawn
-//!   box's centre to the goal (boundary within [`ROUTE_CLEARANCE`] of it): they matter.
+//!   box's centre to the goal (boundary within `ROUTE_CLEARANCE` of it): they matter.
 //!
 //! **13 large** is relaxed, because 13 obstacles of radius 10 do not fit otherwise (the
 //! generator found none in 10 000–30 000 fresh draws per setting): obstacles may overlap the
@@ -76,7 +76,7 @@ pub(crate) fn flock_radius() -> f64 {
     p.herd_radius(SMALLEST_FLOCK) + p.obstacle_range
 }
 
-/// The smallest gap between two obstacles' boundaries: `2 R` ([`flock_radius`]), ≈ 39.5.
+/// The smallest gap between two obstacles' boundaries: `2 R` (`flock_radius`), ≈ 39.5.
 pub fn min_gap() -> f64 {
     2.0 * flock_radius()
 }
@@ -93,7 +93,7 @@ pub struct LayoutSpec {
     /// The opening left between two obstacles inflated by the flock radius `R`: the gap rule
     /// is `gap ≥ 2 R + opening` ([`LayoutSpec::gap`]).
     pub opening: f64,
-    /// The gap between an obstacle's boundary and the goal region (radius [`GOAL_RADIUS`]) is
+    /// The gap between an obstacle's boundary and the goal region (radius `GOAL_RADIUS`) is
     /// at least `2 R + goal_opening` ([`LayoutSpec::goal_clearance`]; negative: relaxed).
     pub goal_opening: f64,
     /// How many obstacles must lie across the route.
@@ -116,7 +116,7 @@ impl LayoutSpec {
     }
 
     /// The smallest distance from an obstacle's boundary to the goal's centre:
-    /// `GOAL_RADIUS + 2 R + goal_opening`, and at least [`ORIGIN_CLEARANCE`].
+    /// `GOAL_RADIUS + 2 R + goal_opening`, and at least `ORIGIN_CLEARANCE`.
     pub fn goal_clearance(&self) -> f64 {
         (GOAL_RADIUS + min_gap() + self.goal_opening).max(ORIGIN_CLEARANCE)
     }

@@ -38,7 +38,7 @@ impl OutputError {
 /// The name of a set's manifest.
 pub const MANIFEST: &str = "manifest.json";
 
-/// Prepares `dir` for a new set of files: [`prepare_output_dir`], then removes its old
+/// Prepares `dir` for a new set of files: `prepare_output_dir`, then removes its old
 /// [`MANIFEST`] (the set is incomplete until [`write_manifest`] writes a new one) and the
 /// temporary files `.NAME.PID.tmp` that [`write_atomic`] left behind in `dir` and its direct
 /// sub-directories when a process was killed between writing and renaming (those of a process

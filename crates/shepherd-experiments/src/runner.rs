@@ -126,7 +126,7 @@ pub struct RunResult {
 /// Runs run `index` of `scenario`, recording into `recorder`.
 ///
 /// # Errors
-/// As [`initial_setup`] and [`make_policy`], or an invalid setup.
+/// As `initial_setup` and `make_policy`, or an invalid setup.
 pub fn run_one<R: Recorder + ?Sized>(
     scenario: &Scenario,
     index: usize,

@@ -170,7 +170,7 @@ pub struct RandomLayout {
     /// Its class.
     pub class: LayoutClass,
     /// How many obstacles the generator drew (more than `obstacles.len()` when some could not
-    /// be placed within [`PLACEMENT_ATTEMPTS`]).
+    /// be placed within `PLACEMENT_ATTEMPTS`).
     pub wanted: usize,
     /// The obstacles.
     pub obstacles: Vec<Circle>,

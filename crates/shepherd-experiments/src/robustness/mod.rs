@@ -1,10 +1,10 @@
 //! The robustness suite (issue 16): every policy on many random obstacle layouts, with the
 //! success rate, the steps and the dog's longest stall per layout.
 //!
-//! - [`layouts`]: the seeded generator of random layouts on Table 2's scene (five classes:
+//! - `layouts`: the seeded generator of random layouts on Table 2's scene (five classes:
 //!   sparse, dense with gaps down to the dog's body, clustered, near the goal, mixed), each
 //!   checked solvable by the exact planner;
-//! - [`stall`]: the [`StallMeter`] recorder (how long the dog stays within `5·δ_s` of a
+//! - `stall`: the [`StallMeter`] recorder (how long the dog stays within `5·δ_s` of a
 //!   point, and how long the stop rule holds it);
 //! - [`run_suite`]: every (layout, N, policy or variant, seed) in parallel, identical for any
 //!   number of threads; the [`SuiteReport`] (JSON) and [`suite_markdown`].

@@ -101,7 +101,7 @@ pub fn acceptance_markdown(report: &SuiteReport) -> String {
 }
 
 /// The whole report: a header saying what was run, the summary table, the acceptance checks,
-/// success by class, how the runs failed, the failed or stalled runs (at most [`LISTED_RUNS`]
+/// success by class, how the runs failed, the failed or stalled runs (at most `LISTED_RUNS`
 /// per entry) and one row per (layout, N, entry).
 pub fn suite_markdown(report: &SuiteReport) -> String {
     let sp = &report.spec;

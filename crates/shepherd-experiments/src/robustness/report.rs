@@ -173,14 +173,14 @@ pub struct Shortfall {
     pub baseline_successes: usize,
 }
 
-/// The acceptance checks on the entry labelled [`ACCEPTANCE_ENTRY`].
+/// The acceptance checks on the entry labelled `ACCEPTANCE_ENTRY`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Acceptance {
     /// The entry's label.
     pub entry: String,
     /// Its success rate over every run, in %.
     pub success_pct: f64,
-    /// Whether it is at least [`ACCEPTANCE_SUCCESS_PCT`].
+    /// Whether it is at least `ACCEPTANCE_SUCCESS_PCT`.
     pub success_ok: bool,
     /// The baseline's label, if the suite ran it.
     pub baseline: Option<String>,
@@ -235,7 +235,7 @@ pub struct SuiteReport {
     pub rows: Vec<LayoutRow>,
     /// One per (entry, N), entry-major.
     pub totals: Vec<Total>,
-    /// The acceptance checks, if the suite has an entry labelled [`ACCEPTANCE_ENTRY`].
+    /// The acceptance checks, if the suite has an entry labelled `ACCEPTANCE_ENTRY`.
     pub acceptance: Option<Acceptance>,
     /// Every run, in (layout, N, entry, seed) order.
     pub runs: Vec<RunRecord>,

@@ -151,7 +151,7 @@ impl SuiteSpec {
     ///
     /// # Errors
     /// No layouts, seeds, flock sizes or entries; an `N` of 0, above [`MAX_SHEEP`] or given
-    /// twice; an empty or repeated label; more than [`MAX_SUITE_RUNS`] runs.
+    /// twice; an empty or repeated label; more than `MAX_SUITE_RUNS` runs.
     pub fn validate(&self) -> Result<(), SuiteError> {
         let bad = |m: String| Err(SuiteError::Spec(m));
         if self.layouts == 0 || self.seeds == 0 || self.ns.is_empty() || self.entries.is_empty() {
