@@ -4,11 +4,11 @@
 //! rules).
 //!
 //! # Rules
-//! With `R = f(20) + pad ≈ 19.74` ([`flock_radius`]), the stage-2 flock radius the UNSWDST1
+//! With `R = f(20) + pad ≈ 19.74` (`flock_radius`), the stage-2 flock radius the UNSWDST1
 //! policy uses for the smallest Table-2 flock (`f(N) = r_a N^(2/3)`, pad = the obstacles'
 //! repulsion range):
 //! - every obstacle lies inside the field `[0, 200]²` (13 large: its centre does);
-//! - its boundary keeps [`SPAWN_CLEARANCE`] from the spawn box `[60, 100]²` (no sheep is
+//! - its boundary keeps `SPAWN_CLEARANCE` from the spawn box `[60, 100]²` (no sheep is
 //!   repelled at spawn);
 //! - the gap between its boundary and the goal region (radius 15) is at least `2 R`
 //!   ([`LayoutSpec::goal_clearance`]): the flock passes between them and reaches the goal from
@@ -22,7 +22,7 @@
 //!   removes the slivers, not the DE's trouble: `shepherd reproduce`'s stage-2 quality table
 //!   still shows the DE missing 10-wide passages the optimum takes;
 //! - at least [`LayoutSpec::on_route`] obstacles lie across the straight route from the spawn
-//!   box's centre to the goal (boundary within [`ROUTE_CLEARANCE`] of it): they matter.
+//!   box's centre to the goal (boundary within `ROUTE_CLEARANCE` of it): they matter.
 //!
 //! **13 large** is relaxed, because 13 obstacles of radius 10 do not fit otherwise (the
 //! generator found none in 10 000–30 000 fresh draws per setting): obstacles may overlap the
@@ -45,38 +45,38 @@ use shepherd_flock::{Circle, ModelParams, Vec2};
 use shepherd_geom::{closest_point_on_segment, point_segment_distance};
 
 /// The field: `[0, FIELD]²`.
-pub const FIELD: f64 = 200.0;
+pub(crate) const FIELD: f64 = 200.0;
 /// Lower corner of the spawn box `[60, 100]²`.
-pub const SPAWN_MIN: Vec2 = Vec2::new(60.0, 60.0);
+pub(crate) const SPAWN_MIN: Vec2 = Vec2::new(60.0, 60.0);
 /// Upper corner of the spawn box.
-pub const SPAWN_MAX: Vec2 = Vec2::new(100.0, 100.0);
+pub(crate) const SPAWN_MAX: Vec2 = Vec2::new(100.0, 100.0);
 /// Goal centre and dog start.
-pub const ORIGIN: Vec2 = Vec2::ZERO;
+pub(crate) const ORIGIN: Vec2 = Vec2::ZERO;
 /// An obstacle's boundary keeps this far from the spawn box (twice the obstacles' repulsion
 /// range: no sheep is repelled at spawn).
-pub const SPAWN_CLEARANCE: f64 = 10.0;
+pub(crate) const SPAWN_CLEARANCE: f64 = 10.0;
 /// An obstacle's boundary keeps at least this far from the goal's centre and the dog's start
 /// (a floor under [`LayoutSpec::goal_clearance`]).
-pub const ORIGIN_CLEARANCE: f64 = 25.0;
+pub(crate) const ORIGIN_CLEARANCE: f64 = 25.0;
 /// An obstacle lies across the straight route from the spawn box's centre to the goal when its
 /// boundary is within this distance of the segment.
-pub const ROUTE_CLEARANCE: f64 = 10.0;
+pub(crate) const ROUTE_CLEARANCE: f64 = 10.0;
 /// The goal region's radius.
-pub const GOAL_RADIUS: f64 = 15.0;
+pub(crate) const GOAL_RADIUS: f64 = 15.0;
 /// The opening the gap rule leaves between two obstacles inflated by the flock radius `R`
 /// (twice the obstacles' repulsion range), so that no passage is a sliver.
 pub const OPENING: f64 = 10.0;
 /// The smallest flock of Table 2.
-pub const SMALLEST_FLOCK: usize = 20;
+pub(crate) const SMALLEST_FLOCK: usize = 20;
 
 /// The stage-2 flock radius of the smallest Table-2 flock as the UNSWDST1 policy bounds it:
 /// `f(20) + pad = r_a · 20^(2/3) + obstacle_range ≈ 19.74` (default model parameters).
-pub fn flock_radius() -> f64 {
+pub(crate) fn flock_radius() -> f64 {
     let p = ModelParams::default();
     p.herd_radius(SMALLEST_FLOCK) + p.obstacle_range
 }
 
-/// The smallest gap between two obstacles' boundaries: `2 R` ([`flock_radius`]), ≈ 39.5.
+/// The smallest gap between two obstacles' boundaries: `2 R` (`flock_radius`), ≈ 39.5.
 pub fn min_gap() -> f64 {
     2.0 * flock_radius()
 }
@@ -84,7 +84,7 @@ pub fn min_gap() -> f64 {
 /// One generated layout: which file, how many obstacles of which radius, the generator's seed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LayoutSpec {
-    /// The paper's name (`"6 small"`, …), as in [`crate::builtin::TABLE2_LAYOUTS`].
+    /// The paper's name (`"6 small"`, …), as in [`shepherd_scenario::builtin::TABLE2_LAYOUTS`].
     pub name: &'static str,
     /// Number of obstacles.
     pub count: usize,
@@ -93,7 +93,7 @@ pub struct LayoutSpec {
     /// The opening left between two obstacles inflated by the flock radius `R`: the gap rule
     /// is `gap ≥ 2 R + opening` ([`LayoutSpec::gap`]).
     pub opening: f64,
-    /// The gap between an obstacle's boundary and the goal region (radius [`GOAL_RADIUS`]) is
+    /// The gap between an obstacle's boundary and the goal region (radius `GOAL_RADIUS`) is
     /// at least `2 R + goal_opening` ([`LayoutSpec::goal_clearance`]; negative: relaxed).
     pub goal_opening: f64,
     /// How many obstacles must lie across the route.
@@ -116,7 +116,7 @@ impl LayoutSpec {
     }
 
     /// The smallest distance from an obstacle's boundary to the goal's centre:
-    /// `GOAL_RADIUS + 2 R + goal_opening`, and at least [`ORIGIN_CLEARANCE`].
+    /// `GOAL_RADIUS + 2 R + goal_opening`, and at least `ORIGIN_CLEARANCE`.
     pub fn goal_clearance(&self) -> f64 {
         (GOAL_RADIUS + min_gap() + self.goal_opening).max(ORIGIN_CLEARANCE)
     }
@@ -162,12 +162,12 @@ pub const TABLE2_LAYOUT_SPECS: [LayoutSpec; 3] = [
 ];
 
 /// Distance from `p` to the segment `a`–`b`.
-pub fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+pub(crate) fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
     point_segment_distance(p, a, b)
 }
 
 /// Distance from `p` to the spawn box (0 inside).
-pub fn box_distance(p: Vec2) -> f64 {
+pub(crate) fn box_distance(p: Vec2) -> f64 {
     p.distance(p.clamp(SPAWN_MIN, SPAWN_MAX))
 }
 
@@ -180,7 +180,7 @@ fn route_start() -> Vec2 {
 ///
 /// # Errors
 /// The first rule `c` breaks, in words.
-pub fn check_one(c: Circle, placed: &[Circle], spec: &LayoutSpec) -> Result<(), String> {
+pub(crate) fn check_one(c: Circle, placed: &[Circle], spec: &LayoutSpec) -> Result<(), String> {
     let (x, y, r) = (c.center.x, c.center.y, c.radius);
     let min_gap = spec.gap();
     let e = spec.inset();
@@ -208,7 +208,7 @@ pub fn check_one(c: Circle, placed: &[Circle], spec: &LayoutSpec) -> Result<(), 
 }
 
 /// Whether obstacle `o` lies across the straight route from the spawn box's centre to the goal.
-pub fn is_on_route(o: Circle) -> bool {
+pub(crate) fn is_on_route(o: Circle) -> bool {
     segment_distance(o.center, route_start(), ORIGIN) <= o.radius + ROUTE_CLEARANCE
 }
 
@@ -316,7 +316,7 @@ pub fn generate(spec: &LayoutSpec) -> Vec<Circle> {
 }
 
 /// As [`generate`], giving up after `restarts` fresh draws.
-pub fn try_generate(spec: &LayoutSpec, restarts: usize) -> Option<Vec<Circle>> {
+pub(crate) fn try_generate(spec: &LayoutSpec, restarts: usize) -> Option<Vec<Circle>> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     let r = spec.radius;
     let k = spec.on_route;

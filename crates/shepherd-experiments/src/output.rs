@@ -38,7 +38,7 @@ impl OutputError {
 /// The name of a set's manifest.
 pub const MANIFEST: &str = "manifest.json";
 
-/// Prepares `dir` for a new set of files: [`prepare_output_dir`], then removes its old
+/// Prepares `dir` for a new set of files: `prepare_output_dir`, then removes its old
 /// [`MANIFEST`] (the set is incomplete until [`write_manifest`] writes a new one) and the
 /// temporary files `.NAME.PID.tmp` that [`write_atomic`] left behind in `dir` and its direct
 /// sub-directories when a process was killed between writing and renaming (those of a process
@@ -159,7 +159,7 @@ pub fn write_manifest(
 }
 
 /// Creates `dir` (and its parents) and proves that files can be created in it.
-pub fn prepare_output_dir(dir: &Path) -> Result<(), OutputError> {
+pub(crate) fn prepare_output_dir(dir: &Path) -> Result<(), OutputError> {
     fs::create_dir_all(dir).map_err(|e| OutputError::new(dir, e))?;
     let probe = dir.join(format!(".shepherd-probe-{}", std::process::id()));
     fs::write(&probe, b"").map_err(|e| OutputError::new(dir, e))?;

@@ -3,13 +3,13 @@
 
 use crate::render::{extent, Palette, SvgCanvas};
 use crate::runner::initial_setup;
-use crate::scenario::Scenario;
 use crate::tables::{aligned, column_widths, ExperimentError};
 use rand::SeedableRng;
 use shepherd_flock::{ChaCha8Rng, Circle, HerdingPolicy, Simulation, Vec2};
 use shepherd_planning::{
     exact_shortest_path, plan_stage2, ExactError, ExactPath, PlanReport, PlanStage, Unswdst1Policy,
 };
+use shepherd_scenario::Scenario;
 
 /// A stage-1 or stage-2 plan on a scenario's initial state, and the exact optimum.
 #[derive(Debug, Clone, PartialEq)]
@@ -279,7 +279,7 @@ pub struct PlannerQuality {
     pub stage: PlanStage,
     /// Seeds per layout.
     pub seeds: usize,
-    /// One row per layout, in [`crate::builtin::TABLE2_LAYOUTS`] order.
+    /// One row per layout, in [`shepherd_scenario::builtin::TABLE2_LAYOUTS`] order.
     pub rows: Vec<QualityRow>,
 }
 
@@ -366,14 +366,6 @@ impl PlannerQuality {
     }
 }
 
-/// [`planner_quality`] of stage 2 (the table issue 4's 3 % target is judged on).
-///
-/// # Errors
-/// As [`planner_quality`].
-pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
-    planner_quality(PlanStage::Stage2, seeds)
-}
-
 /// The planner quality of `stage` on each Table 2 layout: for run seeds `0..seeds` of the
 /// layout file (its `n`, its `[planner]` settings), the problem UNSWDST1 would solve at the
 /// initial state ([`plan_initial`]) and its exact optimum. Parallel over rayon's pool,
@@ -384,8 +376,8 @@ pub fn stage2_quality(seeds: usize) -> Result<PlannerQuality, ExperimentError> {
 pub fn planner_quality(stage: PlanStage, seeds: usize) -> Result<PlannerQuality, ExperimentError> {
     use rayon::prelude::*;
     let mut rows = Vec::new();
-    for (layout, _) in crate::builtin::TABLE2_LAYOUTS {
-        let s = crate::builtin::table2(layout)?;
+    for (layout, _) in shepherd_scenario::builtin::TABLE2_LAYOUTS {
+        let s = shepherd_scenario::builtin::table2(layout)?;
         let entries = (0..seeds)
             .into_par_iter()
             .map(|i| {
@@ -419,7 +411,7 @@ mod tests {
 
     #[test]
     fn both_stages_on_the_13_obstacle_layout_compare_with_the_exact_optimum() {
-        let s = crate::builtin::table2("13 large").unwrap();
+        let s = shepherd_scenario::builtin::table2("13 large").unwrap();
         let one = plan_initial(&s, PlanStage::Stage1, 5).unwrap();
         assert_eq!(one.stage_number(), 1);
         assert_eq!(one.start, s.dog_start);
@@ -443,7 +435,7 @@ mod tests {
 
     #[test]
     fn stage2_quality_has_every_seed_and_no_feasible_path_beats_the_optimum() {
-        let q = stage2_quality(20).unwrap();
+        let q = planner_quality(PlanStage::Stage2, 20).unwrap();
         assert_eq!(q.rows.len(), 3);
         for row in &q.rows {
             assert_eq!(row.entries.len(), 20, "{}", row.layout);
@@ -465,7 +457,7 @@ mod tests {
         assert_eq!(text.lines().count(), 2 + 3);
         assert!(q.to_markdown().contains("| 13 large |"));
         // Deterministic.
-        assert_eq!(stage2_quality(20).unwrap(), q);
+        assert_eq!(planner_quality(PlanStage::Stage2, 20).unwrap(), q);
     }
 
     #[test]
@@ -491,7 +483,7 @@ mod tests {
     #[test]
     fn stage1_from_inside_a_safety_circle_is_an_error() {
         // A dog in the middle of the spawn square is within r_s = 65 of every sheep.
-        let mut s = crate::builtin::table1().unwrap();
+        let mut s = shepherd_scenario::builtin::table1().unwrap();
         s.dog_start = (s.flock.spawn_min + s.flock.spawn_max) / 2.0;
         let e = plan_initial(&s, PlanStage::Stage1, 1).unwrap_err();
         assert!(e.to_string().contains("safety circle"), "{e}");

@@ -9,7 +9,7 @@ use super::report::{
 use std::fmt::Write as _;
 
 /// At most this many failed or stalled runs are listed per entry (the JSON has every run).
-pub const LISTED_RUNS: usize = 30;
+pub(crate) const LISTED_RUNS: usize = 30;
 
 fn mean(m: Option<f64>) -> String {
     m.map_or_else(|| "–".into(), |m| format!("{m:.1}"))
@@ -101,7 +101,7 @@ pub fn acceptance_markdown(report: &SuiteReport) -> String {
 }
 
 /// The whole report: a header saying what was run, the summary table, the acceptance checks,
-/// success by class, how the runs failed, the failed or stalled runs (at most [`LISTED_RUNS`]
+/// success by class, how the runs failed, the failed or stalled runs (at most `LISTED_RUNS`
 /// per entry) and one row per (layout, N, entry).
 pub fn suite_markdown(report: &SuiteReport) -> String {
     let sp = &report.spec;
