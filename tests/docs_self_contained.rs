@@ -6,7 +6,11 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// Strings that name files outside the repository (split so that this file does not match).
-const FORBIDDEN: [&str; 2] = [concat!("paper", "-notes"), concat!("shared", "/spec")];
+const FORBIDDEN: [&str; 3] = [
+    concat!("paper", "-notes"),
+    concat!("shared", "/spec"),
+    concat!("shared", "/paper"),
+];
 
 fn collect(dir: &Path, out: &mut Vec<PathBuf>) {
     let Ok(entries) = fs::read_dir(dir) else {

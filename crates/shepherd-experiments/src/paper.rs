@@ -1,9 +1,9 @@
 //! The values the paper reports, for printing beside ours.
 //!
 //! Source: Elsayed et al., "Path Planning for Shepherding a Swarm in a Cluttered Environment
-//! using Differential Evolution", Table 1 (`tab:unswdst`) and Table 2 (`tab:results`) of the
-//! LaTeX source in `shared/paper/`. The paper reports no success rates for Table 2 and 100 %
-//! for both models in Table 1.
+//! using Differential Evolution", Table 1 and Table 2 (`docs/model.md`, sections *Table 1* and
+//! *Table 2*, say what each table ran). The paper reports no success rates for Table 2 and
+//! 100 % for both models in Table 1.
 
 use serde::Serialize;
 
