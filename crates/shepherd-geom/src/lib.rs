@@ -33,6 +33,7 @@
 //! Everything is re-exported at the crate root; the modules only organise the source.
 
 mod circle;
+mod error;
 pub mod math;
 mod path;
 mod segment;
@@ -40,9 +41,10 @@ mod spline;
 
 pub use circle::Circle;
 pub use math::{Real, Vec2};
-pub use path::{PathError, PathSampler, DEFAULT_SAMPLES, MAX_WEIGHTS};
+pub use error::{PathError, SplineError};
+pub use path::{PathSampler, DEFAULT_SAMPLES, MAX_WEIGHTS};
 pub use segment::{closest_point_on_segment, point_segment_distance, polyline_length};
-pub use spline::{CubicSpline, SplineError};
+pub use spline::CubicSpline;
 
 /// The README's example is compiled and run as a doctest, so it cannot go stale.
 #[cfg(doctest)]

@@ -1,6 +1,7 @@
 //! The paper's way-point path: splines through start, way-points and target, sampled.
 
 use crate::math::{Real, Vec2};
+use crate::error::{PathError, PathErrorKind};
 use crate::spline::CubicSpline;
 
 /// The number of samples the paper uses (`p_max = 100`).
@@ -10,45 +11,6 @@ pub const DEFAULT_SAMPLES: usize = 100;
 /// 2²⁴ entries, 128 MiB. Far above any sensible path (the paper's is 100 × 5); it exists so that
 /// absurd sizes are a typed error rather than an allocation failure.
 pub const MAX_WEIGHTS: usize = 1 << 24;
-
-/// Why a [`PathSampler`] could not be built or could not sample.
-///
-/// Opaque like [`SplineError`](crate::SplineError): the message says what was wrong.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error(transparent)]
-pub struct PathError {
-    kind: PathErrorKind,
-}
-
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-enum PathErrorKind {
-    #[error("a sampled path needs at least 2 samples, got {0}")]
-    TooFewSamples(usize),
-    #[error("{waypoints} way-points × {samples} samples is too large a path")]
-    TooLarge { waypoints: usize, samples: usize },
-    #[error("expected {expected} way-points, got {got}")]
-    WaypointCount { expected: usize, got: usize },
-    #[error("expected a flat way-point vector of {expected} numbers, got {got}")]
-    FlatLength { expected: usize, got: usize },
-    #[error("the output buffer holds {got} points, the sampler makes {expected}")]
-    OutputLength { expected: usize, got: usize },
-    #[error("the start, a way-point or the target is not finite")]
-    NonFinite,
-    #[error(transparent)]
-    Spline(crate::spline::SplineError),
-}
-
-impl PathError {
-    fn new(kind: PathErrorKind) -> Self {
-        Self { kind }
-    }
-}
-
-impl From<crate::spline::SplineError> for PathError {
-    fn from(e: crate::spline::SplineError) -> Self {
-        Self::new(PathErrorKind::Spline(e))
-    }
-}
 
 /// Turns `D` way-points plus a start and a target into the paper's sampled path ("Evaluation",
 /// steps 1–5): knots `t = linspace(0, 1, D+2)`, `x(t)` and `y(t)` MATLAB not-a-knot splines

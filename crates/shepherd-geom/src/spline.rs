@@ -19,39 +19,8 @@
 //! pieces extrapolate), and each piece is evaluated by Horner's rule in the local variable
 //! `s = t - break_i`.
 
+use crate::error::{SplineError, SplineErrorKind};
 use crate::math::Real;
-
-/// Why a [`CubicSpline`] could not be built.
-///
-/// Opaque on purpose: callers only need to know that the input was rejected and to show why
-/// (`Display`); the variants can grow without breaking anyone.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error(transparent)]
-pub struct SplineError {
-    kind: SplineErrorKind,
-}
-
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-enum SplineErrorKind {
-    #[error("a spline needs at least 2 knots, got {0}")]
-    TooFewKnots(usize),
-    #[error("{knots} knots but {values} values: they must be as many")]
-    LengthMismatch { knots: usize, values: usize },
-    #[error("knot {0} is not finite")]
-    NonFiniteKnot(usize),
-    #[error("value {0} is not finite")]
-    NonFiniteValue(usize),
-    #[error("knots must be strictly increasing, but knot {0} is not greater than the one before")]
-    NotIncreasing(usize),
-    #[error("the spline's coefficients are not finite (knots too close or values too large)")]
-    Overflow,
-}
-
-impl SplineError {
-    fn new(kind: SplineErrorKind) -> Self {
-        Self { kind }
-    }
-}
 
 /// A piecewise cubic in MATLAB's pp-form (`unmkpp`): breaks `b_0 < … < b_m` and, for piece `i`,
 /// coefficients `[c3, c2, c1, c0]` (highest power first, as MATLAB stores them) of
