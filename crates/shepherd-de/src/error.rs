@@ -1,4 +1,7 @@
-//! Errors: opaque structs with a private kind (as rayon's `ThreadPoolBuildError`).
+//! Errors: opaque structs with a private kind (as rayon's `ThreadPoolBuildError` or
+//! regex-automata's `BuildError`, the workspace's style). `Display` says only what this layer
+//! rejected; a [`SolveError`]'s cause (the [`ConfigError`] or the problem's evaluation error) is
+//! its `source()`, so a reporter walking the chain prints each message once.
 //!
 //! Written by hand rather than with `thiserror`: the crate depends on nothing but `rand` (and
 //! optionally `rayon`), and the two `Display`/`Error` impls are all `thiserror` would generate.
@@ -137,6 +140,10 @@ impl fmt::Display for ConfigError {
 impl std::error::Error for ConfigError {}
 
 /// Why a run failed: an invalid setting or problem, or an evaluation error of the problem.
+///
+/// `Display` names which of the two (`"invalid DE setting"`, `"the problem's evaluation
+/// failed"`); the cause itself is `source()` (when `E: Error`), [`config_error`](Self::config_error)
+/// or [`evaluation_error`](Self::evaluation_error).
 #[derive(Debug)]
 pub struct SolveError<E> {
     kind: SolveErrorKind<E>,
@@ -184,11 +191,12 @@ impl<E> SolveError<E> {
     }
 }
 
-impl<E: fmt::Display> fmt::Display for SolveError<E> {
+impl<E> fmt::Display for SolveError<E> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // Its own layer only: the cause is `source()`.
         match &self.kind {
-            SolveErrorKind::Config(c) => write!(f, "invalid setting: {c}"),
-            SolveErrorKind::Evaluation(e) => write!(f, "evaluation failed: {e}"),
+            SolveErrorKind::Config(_) => write!(f, "invalid DE setting"),
+            SolveErrorKind::Evaluation(_) => write!(f, "the problem's evaluation failed"),
         }
     }
 }
@@ -207,5 +215,49 @@ impl<E> From<ConfigError> for SolveError<E> {
         Self {
             kind: SolveErrorKind::Config(c),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::error::Error;
+
+    #[derive(Debug, PartialEq)]
+    struct Boom;
+    impl fmt::Display for Boom {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            write!(f, "boom")
+        }
+    }
+    impl Error for Boom {}
+
+    #[test]
+    fn config_error_names_the_field_and_has_no_source() {
+        let e = ConfigError::new(ConfigErrorKind::Cr(1.5));
+        assert_eq!(e.field(), "cr");
+        assert_eq!(e.to_string(), "cr: Cr must be in [0, 1], got 1.5");
+        assert!(e.source().is_none());
+    }
+
+    #[test]
+    fn solve_error_keeps_the_config_error_as_source() {
+        let e: SolveError<Boom> = SolveError::config(ConfigErrorKind::Dimension);
+        assert_eq!(e.to_string(), "invalid DE setting");
+        assert_eq!(e.config_error().map(ConfigError::field), Some("dimension"));
+        assert!(e.evaluation_error().is_none());
+        let source = e.source().expect("a source");
+        let c = source.downcast_ref::<ConfigError>().expect("a ConfigError");
+        assert_eq!(c.to_string(), "dimension: the problem dimension is 0");
+    }
+
+    #[test]
+    fn solve_error_keeps_the_evaluation_error_as_source() {
+        let e = SolveError::evaluation(Boom);
+        assert_eq!(e.to_string(), "the problem's evaluation failed");
+        assert!(e.config_error().is_none());
+        assert_eq!(e.evaluation_error(), Some(&Boom));
+        assert_eq!(e.source().and_then(|s| s.downcast_ref::<Boom>()), Some(&Boom));
+        assert_eq!(e.into_evaluation_error(), Some(Boom));
     }
 }

@@ -173,7 +173,11 @@ fn an_evaluation_error_aborts_the_run() {
     let err = De::builder().build().unwrap().solve(&p, 0).unwrap_err();
     assert_eq!(err.evaluation_error().unwrap().0, 75);
     assert!(err.config_error().is_none());
-    assert!(err.to_string().contains("boom"));
+    // Its own layer in `Display`, the problem's error as the source.
+    assert_eq!(err.to_string(), "the problem's evaluation failed");
+    let source = std::error::Error::source(&err).expect("a source");
+    assert_eq!(source.downcast_ref::<Boom>().map(|b| b.0), Some(75));
+    assert_eq!(source.to_string(), "boom after 75");
 }
 
 struct BadBounds(f64, f64, usize);
