@@ -36,6 +36,7 @@
 
 mod authors;
 mod dog;
+mod error;
 mod forces;
 mod obstacles;
 mod params;
@@ -52,12 +53,13 @@ pub use dog::{
     unswdst_collect_target,
 };
 pub use obstacles::{obstacle_repulsion, resolve_position, MAX_RESOLVE_PASSES};
-pub use params::{ModelKind, ModelParams, NeighbourRule, ParamsError, MAX_LENGTH, MAX_WEIGHT};
+pub use error::{ParamsError, SetupError, SpawnError};
+pub use params::{ModelKind, ModelParams, NeighbourRule, MAX_LENGTH, MAX_WEIGHT};
 pub use policy::{DogCommand, DogMode, HerdingPolicy, StrombomPolicy, UnswdstPolicy, WorldView};
 pub use rand_chacha::ChaCha8Rng;
 pub use record::{AgentRecord, Frame, NoRecorder, Recorder, Trajectory, TrajectoryFrame};
 pub use scene::{
-    default_step_cap, spawn_uniform, AgentKind, Field, Goal, Setup, SetupError, SpawnError,
+    default_step_cap, spawn_uniform, AgentKind, Field, Goal, Setup, 
     SuccessCriterion,
 };
 pub use shepherd_geom::math::Vec2;

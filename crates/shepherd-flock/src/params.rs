@@ -4,7 +4,7 @@
 use crate::dog::point_behind;
 use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
-use thiserror::Error;
+use crate::error::ParamsError;
 
 /// Which herding model moves the agents. Both share [`ModelParams`]; each reads the fields that
 /// [`ModelParams::keys`] lists for it and has its own published defaults
@@ -232,18 +232,6 @@ impl ModelParams {
     }
 }
 
-/// A parameter that failed [`ModelParams::validate`].
-#[derive(Debug, Clone, PartialEq, Error)]
-#[error("invalid model parameter `{field}` = {value}: {reason}")]
-pub struct ParamsError {
-    /// The field's name, as in the struct and the serialised form.
-    pub field: &'static str,
-    /// The offending value.
-    pub value: f64,
-    /// What is wrong with it.
-    pub reason: &'static str,
-}
-
 impl ModelParams {
     /// Checks every field: finite, non-negative, strictly positive where a zero would make the
     /// model meaningless (ranges and step lengths), lengths at most [`MAX_LENGTH`], weights and
@@ -272,27 +260,15 @@ impl ModelParams {
         ];
         for (field, value) in positive.into_iter().chain(non_negative) {
             if !value.is_finite() {
-                return Err(ParamsError {
-                    field,
-                    value,
-                    reason: "must be finite",
-                });
+                return Err(ParamsError::new(field, value, "must be finite"));
             }
             if value < 0.0 {
-                return Err(ParamsError {
-                    field,
-                    value,
-                    reason: "must not be negative",
-                });
+                return Err(ParamsError::new(field, value, "must not be negative"));
             }
         }
         for (field, value) in positive {
             if value <= 0.0 {
-                return Err(ParamsError {
-                    field,
-                    value,
-                    reason: "must be positive",
-                });
+                return Err(ParamsError::new(field, value, "must be positive"));
             }
         }
         // Upper limits, so that every run stays finite: lengths (ranges, steps, offsets) up to
@@ -306,21 +282,13 @@ impl ModelParams {
                 (MAX_WEIGHT, "must be at most 1000")
             };
             if value > max {
-                return Err(ParamsError {
-                    field,
-                    value,
-                    reason,
-                });
+                return Err(ParamsError::new(field, value, reason));
             }
         }
         let [lo, hi] = self.initial_velocity;
         for value in [lo, hi] {
             if !value.is_finite() {
-                return Err(ParamsError {
-                    field: "initial_velocity",
-                    value,
-                    reason: "must be finite",
-                });
+                return Err(ParamsError::new("initial_velocity", value, "must be finite"));
             }
             if value.abs() > MAX_WEIGHT {
                 return Err(ParamsError {
@@ -331,11 +299,7 @@ impl ModelParams {
             }
         }
         if lo > hi {
-            return Err(ParamsError {
-                field: "initial_velocity",
-                value: lo,
-                reason: "the lower bound must not exceed the upper one",
-            });
+            return Err(ParamsError::new("initial_velocity", lo, "the lower bound must not exceed the upper one"));
         }
         let p = self.graze_probability;
         if !(0.0..=1.0).contains(&p) {
@@ -351,16 +315,8 @@ impl ModelParams {
                 value: f,
                 reason: "fraction must be in (0, 1]",
             }),
-            NeighbourRule::Count(0) => Err(ParamsError {
-                field: "neighbours",
-                value: 0.0,
-                reason: "count must be at least 1",
-            }),
-            NeighbourRule::Count(k) if k > 1_000_000 => Err(ParamsError {
-                field: "neighbours",
-                value: k as f64,
-                reason: "count must be at most 1000000",
-            }),
+            NeighbourRule::Count(0) => Err(ParamsError::new("neighbours", 0.0, "count must be at least 1")),
+            NeighbourRule::Count(k) if k > 1_000_000 => Err(ParamsError::new("neighbours", k as f64, "count must be at most 1000000")),
             _ => Ok(()),
         }
     }

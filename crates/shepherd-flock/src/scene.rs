@@ -1,13 +1,13 @@
 //! The scene a run takes place in: field, goal and success criterion, the initial state, its
 //! validation, and a seeded spawner.
 
-use crate::params::{ModelParams, ParamsError};
+use crate::error::{SetupError, SetupErrorKind, SpawnError, SpawnErrorKind};
+use crate::params::ModelParams;
 use crate::record::{agent_records, AgentRecord};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
-use thiserror::Error;
 
 /// The field the agents move in.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -121,82 +121,30 @@ pub enum AgentKind {
     Dog,
 }
 
-/// Why a [`Setup`] was rejected.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum SetupError {
-    /// A model parameter is invalid.
-    #[error(transparent)]
-    Params(#[from] ParamsError),
-    /// There is no sheep.
-    #[error("the flock is empty (N must be at least 1)")]
-    NoSheep,
-    /// There is no dog.
-    #[error("there is no dog")]
-    NoDog,
-    /// An agent's position is NaN or infinite.
-    #[error("{kind:?} {index} has a non-finite position")]
-    NonFiniteAgent {
-        /// Sheep or dog.
-        kind: AgentKind,
-        /// Its index.
-        index: usize,
-    },
-    /// An agent starts inside an obstacle.
-    #[error("{kind:?} {index} starts inside obstacle {obstacle}")]
-    AgentInsideObstacle {
-        /// Sheep or dog.
-        kind: AgentKind,
-        /// Its index.
-        index: usize,
-        /// The obstacle's index.
-        obstacle: usize,
-    },
-    /// An agent starts outside the paddock.
-    #[error("{kind:?} {index} starts outside the paddock")]
-    AgentOutsideField {
-        /// Sheep or dog.
-        kind: AgentKind,
-        /// Its index.
-        index: usize,
-    },
-    /// An obstacle has a non-finite centre or a non-finite or negative radius.
-    #[error("obstacle {0} is invalid (non-finite centre, or radius not finite and ≥ 0)")]
-    InvalidObstacle(usize),
-    /// The goal's centre or radius is not finite, or the radius is negative.
-    #[error("the goal is invalid (non-finite centre, or radius not finite and ≥ 0)")]
-    InvalidGoal,
-    /// The goal's centre is inside an obstacle.
-    #[error("the goal's centre is inside obstacle {0}")]
-    GoalInsideObstacle(usize),
-    /// The paddock's corners are not finite or `min > max`.
-    #[error("the paddock is invalid (corners not finite, or min > max)")]
-    InvalidField,
-}
-
 impl Setup {
     /// Checks the setup; [`crate::Simulation::new`] calls it.
     pub fn validate(&self) -> Result<(), SetupError> {
         self.params.validate()?;
         if self.sheep.is_empty() {
-            return Err(SetupError::NoSheep);
+            return Err(SetupError::new(SetupErrorKind::NoSheep));
         }
         if self.dogs.is_empty() {
-            return Err(SetupError::NoDog);
+            return Err(SetupError::new(SetupErrorKind::NoDog));
         }
         if let Field::Paddock { min, max } = self.field {
             if !is_valid_rectangle(min, max) {
-                return Err(SetupError::InvalidField);
+                return Err(SetupError::new(SetupErrorKind::InvalidField));
             }
         }
         if let Some(i) = self.obstacles.iter().position(|o| !is_valid_circle(o)) {
-            return Err(SetupError::InvalidObstacle(i));
+            return Err(SetupError::new(SetupErrorKind::InvalidObstacle(i)));
         }
         let g = self.goal.region;
         if !is_valid_circle(&g) {
-            return Err(SetupError::InvalidGoal);
+            return Err(SetupError::new(SetupErrorKind::InvalidGoal));
         }
         if let Some(o) = self.obstacles.iter().position(|o| o.contains(g.center)) {
-            return Err(SetupError::GoalInsideObstacle(o));
+            return Err(SetupError::new(SetupErrorKind::GoalInsideObstacle(o)));
         }
         for AgentRecord {
             kind,
@@ -205,17 +153,17 @@ impl Setup {
         } in agent_records(&self.sheep, &self.dogs)
         {
             if !p.is_finite() {
-                return Err(SetupError::NonFiniteAgent { kind, index });
+                return Err(SetupError::new(SetupErrorKind::NonFiniteAgent { kind, index }));
             }
             if !self.field.contains(p) {
-                return Err(SetupError::AgentOutsideField { kind, index });
+                return Err(SetupError::new(SetupErrorKind::AgentOutsideField { kind, index }));
             }
             if let Some(obstacle) = self.obstacles.iter().position(|o| o.contains(p)) {
-                return Err(SetupError::AgentInsideObstacle {
+                return Err(SetupError::new(SetupErrorKind::AgentInsideObstacle {
                     kind,
                     index,
                     obstacle,
-                });
+                }));
             }
         }
         Ok(())
@@ -232,22 +180,6 @@ fn is_valid_circle(c: &Circle) -> bool {
     c.center.is_finite() && c.radius.is_finite() && c.radius >= 0.0
 }
 
-/// Why [`spawn_uniform`] failed.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum SpawnError {
-    /// The rectangle's corners are not finite or `min > max`.
-    #[error("the spawn rectangle is invalid")]
-    InvalidRectangle,
-    /// Too many draws fell inside obstacles (the rectangle is (nearly) covered by them).
-    #[error("could not place sheep {placed} outside the obstacles after {attempts} draws")]
-    TooManyRejections {
-        /// Sheep placed before giving up.
-        placed: usize,
-        /// Draws made.
-        attempts: u64,
-    },
-}
-
 /// `n` points uniform in the rectangle `[min, max]`, re-drawing those that fall inside an
 /// obstacle (at most `1000·(n + 1)` draws in all). Deterministic for a given RNG state.
 pub fn spawn_uniform<R: Rng + ?Sized>(
@@ -258,17 +190,17 @@ pub fn spawn_uniform<R: Rng + ?Sized>(
     rng: &mut R,
 ) -> Result<Vec<Vec2>, SpawnError> {
     if !is_valid_rectangle(min, max) {
-        return Err(SpawnError::InvalidRectangle);
+        return Err(SpawnError::new(SpawnErrorKind::InvalidRectangle));
     }
     let budget = 1000 * (n as u64 + 1);
     let mut attempts = 0;
     let mut out = Vec::with_capacity(n);
     while out.len() < n {
         if attempts >= budget {
-            return Err(SpawnError::TooManyRejections {
+            return Err(SpawnError::new(SpawnErrorKind::TooManyRejections {
                 placed: out.len(),
                 attempts,
-            });
+            }));
         }
         attempts += 1;
         let u = Vec2::new(rng.random::<f64>(), rng.random::<f64>());
@@ -310,7 +242,7 @@ mod tests {
         let full = [Circle::new(Vec2::splat(5.0), 100.0)];
         assert!(matches!(
             spawn(1, &full),
-            Err(SpawnError::TooManyRejections { .. })
+            Err(e) if e.placed() == Some(0)
         ));
     }
 
@@ -348,29 +280,29 @@ mod tests {
         base().validate().unwrap();
         let mut s = base();
         s.sheep.clear();
-        assert_eq!(s.validate(), Err(SetupError::NoSheep));
+        assert_eq!(s.validate(), Err(SetupError::new(SetupErrorKind::NoSheep)));
         let mut s = base();
         s.sheep.push(Vec2::new(f64::NAN, 0.0));
         assert_eq!(
             s.validate(),
-            Err(SetupError::NonFiniteAgent {
+            Err(SetupError::new(SetupErrorKind::NonFiniteAgent {
                 kind: AgentKind::Sheep,
                 index: 1
-            })
+            }))
         );
         let mut s = base();
         s.dogs[0] = Vec2::new(21.0, 21.0);
         assert_eq!(
             s.validate(),
-            Err(SetupError::AgentInsideObstacle {
+            Err(SetupError::new(SetupErrorKind::AgentInsideObstacle {
                 kind: AgentKind::Dog,
                 index: 0,
                 obstacle: 0
-            })
+            }))
         );
         let mut s = base();
         s.goal.region.center = Vec2::new(19.0, 20.0);
-        assert_eq!(s.validate(), Err(SetupError::GoalInsideObstacle(0)));
+        assert_eq!(s.validate(), Err(SetupError::new(SetupErrorKind::GoalInsideObstacle(0))));
         let mut s = base();
         s.field = Field::Paddock {
             min: Vec2::ZERO,
@@ -378,22 +310,19 @@ mod tests {
         };
         assert_eq!(
             s.validate(),
-            Err(SetupError::AgentOutsideField {
+            Err(SetupError::new(SetupErrorKind::AgentOutsideField {
                 kind: AgentKind::Sheep,
                 index: 0
-            })
+            }))
         );
         let mut s = base();
         s.params.sheep_step = -1.0;
         assert!(matches!(
             s.validate(),
-            Err(SetupError::Params(ParamsError {
-                field: "sheep_step",
-                ..
-            }))
+            Err(e) if e.params_error().map(crate::ParamsError::field) == Some("sheep_step")
         ));
         let mut s = base();
         s.obstacles[0].radius = f64::NAN;
-        assert_eq!(s.validate(), Err(SetupError::InvalidObstacle(0)));
+        assert_eq!(s.validate(), Err(SetupError::new(SetupErrorKind::InvalidObstacle(0))));
     }
 }
