@@ -45,7 +45,7 @@ mod policy;
 mod problem;
 
 pub use bounds::FieldBounds;
-pub use error::{ExactError, PlanError, ProblemError};
+pub use error::{ExactError, PlanError, PolicyError, ProblemError};
 pub use exact::{exact_shortest_path, ExactPath, PathPiece, MAX_EXACT_CIRCLES};
 pub use initial::InitialPaths;
 pub use navigate::{
@@ -54,7 +54,7 @@ pub use navigate::{
 };
 pub use planner::{plan, plan_stage1, plan_stage2, ExactComparison, PlanReport, PlannerConfig};
 pub use policy::{
-    place_driving_point, DrivingPointRule, PlanStage, PolicyError, PolicyPlan, ResolvedSettings,
+    place_driving_point, DrivingPointRule, PlanStage, PolicyPlan, ResolvedSettings,
     Stage1Pace, Unswdst1Config, Unswdst1Policy, Unswdst1Stats,
 };
 pub use problem::{PathConfig, PathProblem, MAX_CIRCLES, MAX_SAMPLES};

@@ -1,7 +1,7 @@
 //! Running the DE on a path problem, and comparing with the exact optimum.
 
 use crate::bounds::FieldBounds;
-use crate::error::{ExactError, PlanError};
+use crate::error::{ExactError, PlanError, PlanErrorKind};
 use crate::exact::{exact_shortest_path, ExactPath};
 use crate::problem::{PathConfig, PathProblem};
 use shepherd_de::De;
@@ -85,10 +85,10 @@ pub fn plan(
         .build()?;
     let solution = de
         .solve(problem, seed)
-        .map_err(|e| PlanError::Solve(format!("{e:?}")))?;
+        .map_err(|e| PlanError::new(PlanErrorKind::Solve(e)))?;
     let samples = problem
         .sample(&solution.best)
-        .map_err(|e| PlanError::Solve(e.to_string()))?;
+        .map_err(|e| PlanError::new(PlanErrorKind::Sample(e)))?;
     let waypoints = solution
         .best
         .chunks_exact(2)

@@ -1,7 +1,7 @@
 //! The paper's path problem ("Evaluation") as a [`shepherd_de::Problem`].
 
 use crate::bounds::FieldBounds;
-use crate::error::ProblemError;
+use crate::error::{ProblemError, ProblemErrorKind};
 use crate::grid::{CircleGrid, Item};
 use crate::initial::InitialPaths;
 use shepherd_de::{Evaluation, Problem};
@@ -102,7 +102,7 @@ impl PathProblem {
     ///
     /// # Errors
     /// See [`ProblemError`]; more than [`MAX_CIRCLES`] circles is
-    /// [`ProblemError::TooManyCircles`]. The start or target inside a circle is *not* an
+    /// an error too ([`ProblemError::circle_count`]). The start or target inside a circle is *not* an
     /// error: the DE then minimises the violation.
     pub fn new(
         start: Vec2,
@@ -113,34 +113,34 @@ impl PathProblem {
         config: PathConfig,
     ) -> Result<Self, ProblemError> {
         if !bounds.is_valid() {
-            return Err(ProblemError::InvalidBounds);
+            return Err(ProblemError::new(ProblemErrorKind::InvalidBounds));
         }
         for (name, p) in [("start", start), ("target", target)] {
             if !(p.is_finite() && bounds.contains(p)) {
-                return Err(ProblemError::EndpointOutside(name));
+                return Err(ProblemError::new(ProblemErrorKind::EndpointOutside(name)));
             }
         }
         if config.waypoints == 0 {
-            return Err(ProblemError::NoWaypoints);
+            return Err(ProblemError::new(ProblemErrorKind::NoWaypoints));
         }
         if !(2..=MAX_SAMPLES).contains(&config.samples) {
-            return Err(ProblemError::Samples {
+            return Err(ProblemError::new(ProblemErrorKind::Samples {
                 got: config.samples,
                 max: MAX_SAMPLES,
-            });
+            }));
         }
         if !(offset.is_finite() && offset >= 0.0) {
-            return Err(ProblemError::InvalidFlockRadius);
+            return Err(ProblemError::new(ProblemErrorKind::InvalidFlockRadius));
         }
         if circles.len() > MAX_CIRCLES {
-            return Err(ProblemError::TooManyCircles {
+            return Err(ProblemError::new(ProblemErrorKind::TooManyCircles {
                 got: circles.len(),
                 max: MAX_CIRCLES,
-            });
+            }));
         }
         for (index, c) in circles.iter().enumerate() {
             if !(c.center.is_finite() && c.radius.is_finite() && c.radius > 0.0) {
-                return Err(ProblemError::InvalidCircle { index });
+                return Err(ProblemError::new(ProblemErrorKind::InvalidCircle { index }));
             }
         }
         let sampler = PathSampler::with_samples(config.waypoints, config.samples)?;
@@ -166,8 +166,8 @@ impl PathProblem {
     /// count the sheep first, then the obstacles.
     ///
     /// # Errors
-    /// As [`PathProblem::new`]; [`ProblemError::TooManyCircles`] if sheep + obstacles exceed
-    /// [`MAX_CIRCLES`].
+    /// As [`PathProblem::new`]; an error ([`ProblemError::circle_count`]) if sheep + obstacles
+    /// exceed [`MAX_CIRCLES`].
     pub fn stage1(
         dog: Vec2,
         target: Vec2,
@@ -179,10 +179,10 @@ impl PathProblem {
     ) -> Result<Self, ProblemError> {
         let got = sheep.len() + obstacles.len();
         if got > MAX_CIRCLES {
-            return Err(ProblemError::TooManyCircles {
+            return Err(ProblemError::new(ProblemErrorKind::TooManyCircles {
                 got,
                 max: MAX_CIRCLES,
-            });
+            }));
         }
         let circles: Vec<Circle> = sheep
             .iter()

@@ -3,7 +3,7 @@
 use proptest::prelude::*;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
-use shepherd_planning::{exact_shortest_path, ExactError, ExactPath, PathPiece};
+use shepherd_planning::{exact_shortest_path, ExactPath, PathPiece};
 use std::f64::consts::PI;
 
 fn v(x: f64, y: f64) -> Vec2 {
@@ -127,10 +127,8 @@ fn enclosed_target_is_unreachable() {
             c(5.0 * a.cos(), 5.0 * a.sin(), 3.0)
         })
         .collect();
-    assert_eq!(
-        exact_shortest_path(v(20.0, 1.0), v(0.0, 0.0), &ring, 0.0),
-        Err(ExactError::Unreachable)
-    );
+    let e = exact_shortest_path(v(20.0, 1.0), v(0.0, 0.0), &ring, 0.0).unwrap_err();
+    assert!(e.is_unreachable(), "{e}");
     // Shrink them so that they no longer overlap: the target becomes reachable.
     let small: Vec<Circle> = ring.iter().map(|ci| Circle::new(ci.center, 1.5)).collect();
     let p = exact_shortest_path(v(20.0, 1.0), v(0.0, 0.0), &small, 0.0).unwrap();
@@ -140,28 +138,17 @@ fn enclosed_target_is_unreachable() {
 #[test]
 fn endpoint_inside_is_an_error() {
     let circles = [c(0.0, 0.0, 5.0)];
-    assert_eq!(
-        exact_shortest_path(v(1.0, 1.0), v(10.0, 0.0), &circles, 0.0),
-        Err(ExactError::EndpointInside {
-            which: "start",
-            index: 0
-        })
-    );
-    assert_eq!(
-        exact_shortest_path(v(10.0, 0.0), v(5.5, 0.0), &circles, 1.0),
-        Err(ExactError::EndpointInside {
-            which: "target",
-            index: 0
-        })
-    );
-    assert!(matches!(
-        exact_shortest_path(v(f64::NAN, 0.0), v(1.0, 0.0), &[], 0.0),
-        Err(ExactError::InvalidInput(_))
-    ));
-    assert_eq!(
-        exact_shortest_path(v(10.0, 0.0), v(20.0, 0.0), &[c(0.0, 0.0, 0.0)], 0.0),
-        Err(ExactError::InvalidCircle { index: 0 })
-    );
+    let e = exact_shortest_path(v(1.0, 1.0), v(10.0, 0.0), &circles, 0.0).unwrap_err();
+    assert_eq!((e.endpoint(), e.circle()), (Some("start"), Some(0)));
+    assert_eq!(e.to_string(), "the start lies inside circle 0");
+    let e = exact_shortest_path(v(10.0, 0.0), v(5.5, 0.0), &circles, 1.0).unwrap_err();
+    assert_eq!((e.endpoint(), e.circle()), (Some("target"), Some(0)));
+    let e = exact_shortest_path(v(f64::NAN, 0.0), v(1.0, 0.0), &[], 0.0).unwrap_err();
+    assert_eq!(e.to_string(), "invalid input: start and target must be finite");
+    let e = exact_shortest_path(v(10.0, 0.0), v(20.0, 0.0), &[c(0.0, 0.0, 0.0)], 0.0)
+        .unwrap_err();
+    assert_eq!((e.endpoint(), e.circle()), (None, Some(0)));
+    assert!(!e.is_unreachable());
 }
 
 /// An endpoint that exact arithmetic puts outside the circle (by ≈ 1.9e-16: checked with
@@ -197,13 +184,8 @@ fn near_touching_endpoint_is_not_inside() {
     }
     // Inside beyond the tolerance is still an error.
     let deeper = circle.center + (p - circle.center) * (1.0 - 1e-6);
-    assert_eq!(
-        exact_shortest_path(deeper, far, &[circle], 0.0),
-        Err(ExactError::EndpointInside {
-            which: "start",
-            index: 0
-        })
-    );
+    let e = exact_shortest_path(deeper, far, &[circle], 0.0).unwrap_err();
+    assert_eq!((e.endpoint(), e.circle()), (Some("start"), Some(0)));
 }
 
 fn segment_free(a: Vec2, b: Vec2, circles: &[Circle], clearance: f64) -> bool {
@@ -249,7 +231,7 @@ proptest! {
                     prop_assert!(p.length <= len + 1e-9, "exact {} > feasible polyline {}", p.length, len);
                 }
             }
-            Err(ExactError::Unreachable) => {
+            Err(e) if e.is_unreachable() => {
                 // Then no random polyline may be feasible either.
                 let mut pts = vec![s];
                 pts.extend(via.iter().map(|&(x, y)| v(x, y)));

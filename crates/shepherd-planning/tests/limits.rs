@@ -7,8 +7,8 @@
 use proptest::prelude::*;
 use shepherd_flock::{gcm, Circle, Field, Goal, ModelParams, SuccessCriterion, Vec2, WorldView};
 use shepherd_planning::{
-    exact_shortest_path, place_driving_point, plan_stage2, DrivingPointRule, ExactError,
-    FieldBounds, PathProblem, PlanError, PlannerConfig, PolicyError, ProblemError, Unswdst1Config,
+    exact_shortest_path, place_driving_point, plan_stage2, DrivingPointRule,
+    FieldBounds, PathProblem, PlannerConfig, ProblemError, Unswdst1Config,
     Unswdst1Policy, MAX_CIRCLES, MAX_EXACT_CIRCLES,
 };
 
@@ -20,18 +20,11 @@ fn d() -> Unswdst1Config {
 
 /// The field named by the error, and its reason.
 fn rejected(c: Unswdst1Config) -> (&'static str, String) {
-    match c.validate() {
-        Err(PolicyError::InvalidSetting { field, reason }) => {
-            // The policy refuses it the same way.
-            assert_eq!(
-                Unswdst1Policy::new(c, FIELD).unwrap_err(),
-                PolicyError::InvalidSetting {
-                    field,
-                    reason: reason.clone()
-                }
-            );
-            (field, reason)
-        }
+    let e = c.validate().unwrap_err();
+    // The policy refuses it the same way.
+    assert_eq!(Unswdst1Policy::new(c, FIELD).unwrap_err(), e);
+    match (e.field(), e.reason()) {
+        (Some(field), Some(reason)) => (field, reason),
         other => panic!("{other:?}"),
     }
 }
@@ -361,24 +354,25 @@ fn too_many_circles_are_typed_errors() {
         1,
     )
     .unwrap_err();
-    assert!(
-        matches!(
-            err,
-            PlanError::Problem(ProblemError::TooManyCircles {
-                got: 10_000,
-                max: MAX_CIRCLES
-            })
-        ),
+    assert_eq!(
+        err.problem_error().and_then(ProblemError::circle_count),
+        Some(10_000),
         "{err:?}"
+    );
+    assert_eq!(err.to_string(), "invalid planning problem");
+    assert_eq!(
+        std::error::Error::source(&err).map(ToString::to_string),
+        Some(format!(
+            "at most {MAX_CIRCLES} circles (sheep + obstacles) per problem, got 10000"
+        ))
     );
     let over = scatter(MAX_CIRCLES + 1);
     let start = Vec2::new(0.5, 199.5);
     assert_eq!(
-        PathProblem::stage2(start, Vec2::ZERO, &over, 1.0, FIELD, Default::default()),
-        Err(ProblemError::TooManyCircles {
-            got: MAX_CIRCLES + 1,
-            max: MAX_CIRCLES
-        })
+        PathProblem::stage2(start, Vec2::ZERO, &over, 1.0, FIELD, Default::default())
+            .unwrap_err()
+            .circle_count(),
+        Some(MAX_CIRCLES + 1)
     );
     // Stage 1 counts sheep + obstacles.
     let sheep: Vec<Vec2> = over[..MAX_CIRCLES - 4].iter().map(|c| c.center).collect();
@@ -391,11 +385,10 @@ fn too_many_circles_are_typed_errors() {
             &over[..5],
             FIELD,
             Default::default()
-        ),
-        Err(ProblemError::TooManyCircles {
-            got: MAX_CIRCLES + 1,
-            max: MAX_CIRCLES
-        })
+        )
+        .unwrap_err()
+        .circle_count(),
+        Some(MAX_CIRCLES + 1)
     );
     // At the limit it is accepted.
     assert!(PathProblem::stage2(
@@ -408,17 +401,21 @@ fn too_many_circles_are_typed_errors() {
     )
     .is_ok());
     // The exact reference: its own (lower) limit.
+    let e = exact_shortest_path(start, Vec2::ZERO, &over[..MAX_EXACT_CIRCLES + 1], 0.0)
+        .unwrap_err();
+    assert_eq!(e.circle_count(), Some(MAX_EXACT_CIRCLES + 1));
     assert_eq!(
-        exact_shortest_path(start, Vec2::ZERO, &over[..MAX_EXACT_CIRCLES + 1], 0.0),
-        Err(ExactError::TooManyCircles {
-            got: MAX_EXACT_CIRCLES + 1,
-            max: MAX_EXACT_CIRCLES
-        })
+        e.to_string(),
+        format!(
+            "the exact reference takes at most {MAX_EXACT_CIRCLES} circles, got {}",
+            MAX_EXACT_CIRCLES + 1
+        )
     );
-    assert!(!matches!(
-        exact_shortest_path(start, Vec2::ZERO, &over[..MAX_EXACT_CIRCLES], 0.0),
-        Err(ExactError::TooManyCircles { .. })
-    ));
+    assert!(
+        exact_shortest_path(start, Vec2::ZERO, &over[..MAX_EXACT_CIRCLES], 0.0)
+            .map_or_else(|e| e.circle_count(), |_| None)
+            .is_none()
+    );
 }
 
 proptest! {

@@ -14,7 +14,7 @@ use shepherd_flock::{
 };
 use shepherd_planning::{
     place_driving_point, DrivingPointRule, FieldBounds, InitialPaths, NavigationConfig, PlanStage,
-    PolicyError, Stage1Pace, Unswdst1Config, Unswdst1Policy,
+    Stage1Pace, Unswdst1Config, Unswdst1Policy,
 };
 
 const FIELD: FieldBounds = layouts::FIELD;
@@ -662,7 +662,7 @@ fn config_from_toml_and_validation() {
     assert_eq!(r.obstacle_clearance.to_bits(), 6.5f64.to_bits());
     assert_eq!(r.arrival_tolerance.to_bits(), 3f64.to_bits());
     let bad = |c: Unswdst1Config| match Unswdst1Policy::new(c, FIELD) {
-        Err(PolicyError::InvalidSetting { field, .. }) => field,
+        Err(e) => e.field().expect("a setting"),
         other => panic!("{other:?}"),
     };
     let d = Unswdst1Config::default;
@@ -709,10 +709,10 @@ fn config_from_toml_and_validation() {
         }),
         "stage2_replan_interval"
     );
-    assert_eq!(
-        Unswdst1Policy::new(d(), FieldBounds::new(Vec2::ZERO, Vec2::new(0.0, 5.0))).unwrap_err(),
-        PolicyError::InvalidBounds
-    );
+    let e = Unswdst1Policy::new(d(), FieldBounds::new(Vec2::ZERO, Vec2::new(0.0, 5.0)))
+        .unwrap_err();
+    assert_eq!(e.field(), None);
+    assert_eq!(e.to_string(), "the field bounds must be finite with min < max");
     assert_eq!(policy().name(), "unswdst1");
 }
 
@@ -814,13 +814,12 @@ fn stage1_exit_angle_starts_stage2_behind_the_flock() {
     assert_eq!(p.decide(&w.view(), 0, &mut rng).mode, DogMode::DrivingPath);
     assert_eq!(p.stage(), PlanStage::Stage2);
     assert_eq!(p.stats().stage1_plans, 0);
-    assert!(matches!(
-        Unswdst1Policy::new(config(200.0), FIELD),
-        Err(PolicyError::InvalidSetting {
-            field: "stage1_exit_angle_deg",
-            ..
-        })
-    ));
+    assert_eq!(
+        Unswdst1Policy::new(config(200.0), FIELD)
+            .err()
+            .and_then(|e| e.field()),
+        Some("stage1_exit_angle_deg")
+    );
     assert!(matches!(
         Unswdst1Policy::new(
             Unswdst1Config {
@@ -829,10 +828,7 @@ fn stage1_exit_angle_starts_stage2_behind_the_flock() {
             },
             FIELD
         ),
-        Err(PolicyError::InvalidSetting {
-            field: "stage1_search_margin",
-            ..
-        })
+        Err(e) if e.field() == Some("stage1_search_margin")
     ));
 }
 

@@ -155,48 +155,41 @@ fn construction_errors() {
     let s = v(1.0, 1.0);
     let t = v(90.0, 90.0);
     let bad_bounds = FieldBounds::new(v(0.0, 0.0), v(0.0, 10.0));
+    let message = |r: Result<PathProblem, ProblemError>| r.unwrap_err().to_string();
     assert_eq!(
-        PathProblem::new(s, t, &[], 0.0, bad_bounds, ok),
-        Err(ProblemError::InvalidBounds)
+        message(PathProblem::new(s, t, &[], 0.0, bad_bounds, ok)),
+        "the field bounds must be finite with min < max"
     );
+    let e = PathProblem::new(v(f64::NAN, 1.0), t, &[], 0.0, FIELD, ok).unwrap_err();
+    assert_eq!(e.endpoint(), Some("start"));
+    assert_eq!(e.to_string(), "the start must be finite and inside the field");
+    let e = PathProblem::new(s, v(101.0, 5.0), &[], 0.0, FIELD, ok).unwrap_err();
+    assert_eq!(e.endpoint(), Some("target"));
     assert_eq!(
-        PathProblem::new(v(f64::NAN, 1.0), t, &[], 0.0, FIELD, ok),
-        Err(ProblemError::EndpointOutside("start"))
+        message(PathProblem::new(s, t, &[], 0.0, FIELD, shape(0, 100))),
+        "at least one way-point is needed"
     );
-    assert_eq!(
-        PathProblem::new(s, v(101.0, 5.0), &[], 0.0, FIELD, ok),
-        Err(ProblemError::EndpointOutside("target"))
-    );
-    assert_eq!(
-        PathProblem::new(s, t, &[], 0.0, FIELD, shape(0, 100)),
-        Err(ProblemError::NoWaypoints)
-    );
-    assert!(matches!(
-        PathProblem::new(s, t, &[], 0.0, FIELD, shape(3, 1)),
-        Err(ProblemError::Samples { got: 1, .. })
-    ));
-    assert!(matches!(
-        PathProblem::new(s, t, &[], 0.0, FIELD, shape(3, 100_000)),
-        Err(ProblemError::Samples { .. })
-    ));
+    let e = PathProblem::new(s, t, &[], 0.0, FIELD, shape(3, 1)).unwrap_err();
+    assert_eq!(e.samples(), Some(1));
+    let e = PathProblem::new(s, t, &[], 0.0, FIELD, shape(3, 100_000)).unwrap_err();
+    assert_eq!(e.samples(), Some(100_000));
     let zero = Circle::new(v(5.0, 5.0), 0.0);
     let nan = Circle::new(v(f64::NAN, 5.0), 1.0);
+    let e = PathProblem::new(s, t, &[Circle::new(v(5.0, 5.0), 1.0), zero], 0.0, FIELD, ok)
+        .unwrap_err();
+    assert_eq!(e.circle(), Some(1));
     assert_eq!(
-        PathProblem::new(s, t, &[Circle::new(v(5.0, 5.0), 1.0), zero], 0.0, FIELD, ok),
-        Err(ProblemError::InvalidCircle { index: 1 })
+        e.to_string(),
+        "circle 1 must have a finite centre and a finite positive radius"
     );
-    assert_eq!(
-        PathProblem::new(s, t, &[nan], 0.0, FIELD, ok),
-        Err(ProblemError::InvalidCircle { index: 0 })
-    );
-    assert_eq!(
-        PathProblem::stage2(s, t, &[], -1.0, FIELD, ok),
-        Err(ProblemError::InvalidFlockRadius)
-    );
-    assert_eq!(
-        PathProblem::stage2(s, t, &[], f64::NAN, FIELD, ok),
-        Err(ProblemError::InvalidFlockRadius)
-    );
+    let e = PathProblem::new(s, t, &[nan], 0.0, FIELD, ok).unwrap_err();
+    assert_eq!(e.circle(), Some(0));
+    for r in [-1.0, f64::NAN] {
+        assert_eq!(
+            message(PathProblem::stage2(s, t, &[], r, FIELD, ok)),
+            "the flock radius must be finite and >= 0"
+        );
+    }
     // Evaluation errors: wrong length, NaN.
     let p = PathProblem::new(s, t, &[], 0.0, FIELD, ok).unwrap();
     assert!(p.evaluate(&[1.0; 5]).is_err());

@@ -8,7 +8,7 @@ mod tangent;
 
 pub use path::{ExactPath, PathPiece};
 
-use crate::error::ExactError;
+use crate::error::{ExactError, ExactErrorKind};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 
@@ -26,11 +26,11 @@ pub const MAX_EXACT_CIRCLES: usize = 300;
 /// it does not run into another circle.
 ///
 /// # Errors
-/// Non-finite input, a negative clearance or a non-positive inflated radius
-/// ([`ExactError::InvalidInput`]); start or target strictly inside an inflated circle
-/// ([`ExactError::EndpointInside`]; on the boundary up to the relative tolerance 1e-9 is not
-/// inside); more than [`MAX_EXACT_CIRCLES`] circles ([`ExactError::TooManyCircles`]); no path,
-/// e.g. target enclosed by circles ([`ExactError::Unreachable`]).
+/// An [`ExactError`]: non-finite input, a negative clearance or a non-positive inflated radius
+/// ([`ExactError::circle`] names the circle); start or target strictly inside an inflated
+/// circle ([`ExactError::endpoint`]; on the boundary up to the relative tolerance 1e-9 is not
+/// inside); more than [`MAX_EXACT_CIRCLES`] circles ([`ExactError::circle_count`]); no path,
+/// e.g. target enclosed by circles ([`ExactError::is_unreachable`]).
 pub fn exact_shortest_path(
     start: Vec2,
     target: Vec2,
@@ -38,18 +38,18 @@ pub fn exact_shortest_path(
     clearance: f64,
 ) -> Result<ExactPath, ExactError> {
     if !start.is_finite() || !target.is_finite() {
-        return Err(ExactError::InvalidInput("start and target must be finite"));
+        return Err(ExactError::new(ExactErrorKind::InvalidInput("start and target must be finite")));
     }
     if !(clearance.is_finite() && clearance >= 0.0) {
-        return Err(ExactError::InvalidInput(
+        return Err(ExactError::new(ExactErrorKind::InvalidInput(
             "clearance must be finite and >= 0",
-        ));
+        )));
     }
     if circles.len() > MAX_EXACT_CIRCLES {
-        return Err(ExactError::TooManyCircles {
+        return Err(ExactError::new(ExactErrorKind::TooManyCircles {
             got: circles.len(),
             max: MAX_EXACT_CIRCLES,
-        });
+        }));
     }
     let inflated: Vec<Circle> = circles
         .iter()
@@ -57,17 +57,17 @@ pub fn exact_shortest_path(
         .collect();
     for (index, c) in inflated.iter().enumerate() {
         if !(c.center.is_finite() && c.radius.is_finite() && c.radius > 0.0) {
-            return Err(ExactError::InvalidCircle { index });
+            return Err(ExactError::new(ExactErrorKind::InvalidCircle { index }));
         }
         for (which, p) in [("start", start), ("target", target)] {
             // The graph's own test, with its touching tolerance (relative 1e-9): an endpoint
             // on the boundary up to rounding is not inside.
             if graph::strictly_inside(p, c) {
-                return Err(ExactError::EndpointInside { which, index });
+                return Err(ExactError::new(ExactErrorKind::EndpointInside { which, index }));
             }
         }
     }
     graph::Graph::build(start, target, &inflated)
         .shortest()
-        .ok_or(ExactError::Unreachable)
+        .ok_or(ExactError::new(ExactErrorKind::Unreachable))
 }

@@ -6,23 +6,7 @@ use crate::planner::PlannerConfig;
 use crate::problem::{PathConfig, MAX_SAMPLES};
 use serde::{Deserialize, Serialize};
 use shepherd_flock::ModelParams;
-use thiserror::Error;
-
-/// Why an [`Unswdst1Policy`](crate::Unswdst1Policy) could not be built.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum PolicyError {
-    /// A setting is out of range.
-    #[error("invalid UNSWDST1 setting `{field}`: {reason}")]
-    InvalidSetting {
-        /// The field's name, as in [`Unswdst1Config`] and its serialised form.
-        field: &'static str,
-        /// What is wrong with it.
-        reason: String,
-    },
-    /// The field bounds (the planner's search box) are not finite or empty.
-    #[error("the field bounds must be finite with min < max")]
-    InvalidBounds,
-}
+use crate::error::{PolicyError, PolicyErrorKind};
 
 /// How the dog moves along its stage-1 path.
 ///
@@ -246,10 +230,7 @@ pub struct ResolvedSettings {
 }
 
 fn invalid(field: &'static str, reason: &str) -> PolicyError {
-    PolicyError::InvalidSetting {
-        field,
-        reason: reason.to_string(),
-    }
+    PolicyError::setting(field, reason)
 }
 
 impl Unswdst1Config {
@@ -315,7 +296,7 @@ impl Unswdst1Config {
     /// memory bounded (see [`MAX_WORK`](Self::MAX_WORK)).
     ///
     /// # Errors
-    /// [`PolicyError::InvalidSetting`] naming the first bad field, its reason stating the
+    /// [`PolicyError`] naming the first bad field, its reason stating the
     /// allowed range.
     pub fn validate(&self) -> Result<(), PolicyError> {
         let counts = [
@@ -380,14 +361,16 @@ impl Unswdst1Config {
             .population(self.population)
             .max_generations(self.generations)
             .build()
-            .map_err(|e| PolicyError::InvalidSetting {
-                // The DE's names for the two settings it is given here.
-                field: if e.field() == "max_generations" {
-                    "generations"
-                } else {
-                    "population"
-                },
-                reason: e.to_string(),
+            .map_err(|cause| {
+                PolicyError::new(PolicyErrorKind::De {
+                    // The DE's names for the two settings it is given here.
+                    field: if cause.field() == "max_generations" {
+                        "generations"
+                    } else {
+                        "population"
+                    },
+                    cause,
+                })
             })?;
         let max = Self::MAX_LENGTH;
         let positive = [

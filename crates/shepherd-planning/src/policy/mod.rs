@@ -5,10 +5,11 @@ mod around;
 mod config;
 mod driving;
 
-pub use config::{PolicyError, ResolvedSettings, Stage1Pace, Unswdst1Config};
+pub use config::{ResolvedSettings, Stage1Pace, Unswdst1Config};
 pub use driving::{place_driving_point, DrivingPointRule};
 
 use crate::bounds::FieldBounds;
+use crate::error::{PolicyError, PolicyErrorKind};
 use crate::navigate::{route_step, routed_collecting_point, NavigationStats, Navigator, RouteStep};
 use crate::planner::{plan_stage1, plan_stage2, PlanReport, PlannerConfig};
 use rand::Rng;
@@ -398,7 +399,7 @@ impl Unswdst1Policy {
     pub fn new(config: Unswdst1Config, field: FieldBounds) -> Result<Self, PolicyError> {
         config.validate()?;
         if !field.is_valid() {
-            return Err(PolicyError::InvalidBounds);
+            return Err(PolicyError::new(PolicyErrorKind::InvalidBounds));
         }
         Ok(Self::fresh(config, field))
     }
