@@ -231,20 +231,22 @@ fn main() -> std::process::ExitCode {
         Err(e) if e.is::<ClosedPipe>() => std::process::ExitCode::SUCCESS,
         Err(e) if e.is::<NoSuccess>() => std::process::ExitCode::from(EXIT_NO_SUCCESS),
         Err(e) => {
-            // One line: the outermost context and its causes, joined.
-            let mut msg = e.to_string();
-            for cause in e.chain().skip(1) {
-                let c = cause.to_string();
-                if !msg.contains(&c) {
-                    msg.push_str(": ");
-                    msg.push_str(&c);
-                }
-            }
             // stderr may be closed or full too: then there is nobody to tell.
-            let _ = writeln!(std::io::stderr(), "error: {}", msg.replace('\n', " "));
+            let _ = writeln!(std::io::stderr(), "error: {}", chain_line(&e));
             std::process::ExitCode::FAILURE
         }
     }
+}
+
+/// The error and its causes on one line, outermost first: `a: b: c`. Each layer's `Display`
+/// says only its own part (the causes are `source()`s, not repeated in the message), so the
+/// chain is printed as is. One line, so that a scenario error's "file:line: field: message
+/// (fix)" (the outermost) is the first thing read and a script can take the first line.
+fn chain_line(e: &anyhow::Error) -> String {
+    e.chain()
+        .map(|cause| cause.to_string().replace('\n', " "))
+        .collect::<Vec<_>>()
+        .join(": ")
 }
 
 fn dispatch(cli: Cli) -> Result<()> {
@@ -678,6 +680,37 @@ mod tests {
         assert_eq!(violation_text(0.0), "0");
         assert_eq!(violation_text(0.0004), "4.00e-4");
         assert_eq!(violation_text(1.5), "1.500");
+    }
+
+    #[test]
+    fn an_error_prints_as_its_chain_on_one_line_each_layer_once() {
+        use shepherd_planning::{FieldBounds, Unswdst1Config, Unswdst1Policy};
+        let config = Unswdst1Config {
+            population: 2,
+            ..Unswdst1Config::default()
+        };
+        let e = Unswdst1Policy::new(config, FieldBounds::square(100.0)).unwrap_err();
+        let e = anyhow::Error::new(e).context("running table2");
+        assert_eq!(
+            chain_line(&e),
+            "running table2: invalid UNSWDST1 setting `population`: must be in 4..=10000"
+        );
+        // A run whose initial state is rejected: the run, the setup, the parameter, each once.
+        let mut scenario = shepherd_experiments::builtin::table1().unwrap();
+        scenario.model.dog_step = -1.0;
+        let e =
+            shepherd_experiments::run_with_seed(&scenario, 0, 1, &mut shepherd_flock::NoRecorder)
+                .unwrap_err();
+        assert_eq!(
+            chain_line(&anyhow::Error::new(e)),
+            format!(
+                "{}: run 0: invalid initial state: the model parameters are invalid: invalid \
+                 model parameter `dog_step` = -1: must not be negative",
+                scenario.name
+            )
+        );
+        let e = anyhow::anyhow!("first\nsecond").context("top");
+        assert_eq!(chain_line(&e), "top: first second");
     }
 
     #[test]

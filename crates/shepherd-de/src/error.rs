@@ -257,7 +257,10 @@ mod tests {
         assert_eq!(e.to_string(), "the problem's evaluation failed");
         assert!(e.config_error().is_none());
         assert_eq!(e.evaluation_error(), Some(&Boom));
-        assert_eq!(e.source().and_then(|s| s.downcast_ref::<Boom>()), Some(&Boom));
+        assert_eq!(
+            e.source().and_then(|s| s.downcast_ref::<Boom>()),
+            Some(&Boom)
+        );
         assert_eq!(e.into_evaluation_error(), Some(Boom));
     }
 }

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 /// A file or directory could not be written.
 #[derive(Debug, thiserror::Error)]
-#[error("cannot write {path}: {source} (choose a writable output directory, e.g. --out ./out)")]
+#[error("cannot write {path} (choose a writable output directory, e.g. --out ./out)")]
 pub struct OutputError {
     path: PathBuf,
     #[source]

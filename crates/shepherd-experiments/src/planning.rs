@@ -130,10 +130,10 @@ pub fn plan_initial(
 ) -> Result<InitialPlan, ExperimentError> {
     let setup = initial_setup(scenario, seed)?;
     let sheep = setup.sheep.clone();
-    let sim = Simulation::new(setup, seed).map_err(|e| ExperimentError::Plan(e.to_string()))?;
+    let sim = Simulation::new(setup, seed).map_err(ExperimentError::Setup)?;
     let view = sim.view();
     let mut policy = Unswdst1Policy::new(scenario.planner.clone(), scenario.planning_bounds())
-        .map_err(|e| ExperimentError::Plan(e.to_string()))?;
+        .map_err(ExperimentError::Policy)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(2);
     match stage {
@@ -150,9 +150,7 @@ pub fn plan_initial(
                 } else {
                     "the policy made no plan"
                 };
-                return Err(ExperimentError::Plan(format!(
-                    "no stage-1 plan at the initial state: {why}"
-                )));
+                return Err(ExperimentError::NoStage1Plan(why));
             };
             let circles: Vec<Circle> = plan
                 .sheep
@@ -190,7 +188,7 @@ pub fn plan_initial(
                 &config,
                 crate::runner::run_seed(seed, 2),
             )
-            .map_err(|e| ExperimentError::Plan(e.to_string()))?;
+            .map_err(ExperimentError::Plan)?;
             let exact = exact_shortest_path(view.gcm, scenario.goal.center, &obstacles, radius);
             Ok(InitialPlan {
                 stage,

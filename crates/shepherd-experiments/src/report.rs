@@ -91,8 +91,8 @@ fn unswdst1_run(
     let seed = run_seed(scenario.seed, index);
     let setup = initial_setup(scenario, seed)?;
     let mut policy = Unswdst1Policy::new(scenario.planner.clone(), scenario.planning_bounds())
-        .map_err(|e| ExperimentError::Plan(e.to_string()))?;
-    let mut sim = Simulation::new(setup, seed).map_err(|e| ExperimentError::Plan(e.to_string()))?;
+        .map_err(ExperimentError::Policy)?;
+    let mut sim = Simulation::new(setup, seed).map_err(ExperimentError::Setup)?;
     let mut traj = Trajectory::default();
     let outcome = sim.run(&mut policy, &mut traj);
     Ok((traj, policy, outcome))
@@ -261,7 +261,7 @@ pub fn write_figures(out: &Path, tables: &[ReproTable]) -> Result<Vec<Figure>, E
     }
     let gif = animation(&s13p, &traj, path, 4)
         .encode()
-        .map_err(|e| ExperimentError::Animation(e.to_string()))?;
+        .map_err(ExperimentError::Animation)?;
     put(
         out,
         &mut figs,

@@ -29,13 +29,16 @@ pub fn run_seed(base: u64, index: usize) -> u64 {
     z ^ (z >> 31)
 }
 
-/// A run could not be started.
+/// A run could not be started (or diverged). When a lower crate's error is the cause (the
+/// policy's settings, the spawner, the initial state), it is the `source()`.
 #[derive(Debug, thiserror::Error)]
 #[error("{scenario}: run {index}: {message}")]
 pub struct RunError {
     scenario: String,
     index: usize,
     message: String,
+    #[source]
+    source: Option<Box<dyn std::error::Error + Send + Sync>>,
 }
 
 impl RunError {
@@ -44,6 +47,20 @@ impl RunError {
             scenario: scenario.name.clone(),
             index,
             message: message.into(),
+            source: None,
+        }
+    }
+
+    /// `message` says what failed at this layer; `source` is why.
+    fn caused(
+        scenario: &Scenario,
+        index: usize,
+        message: &str,
+        source: impl std::error::Error + Send + Sync + 'static,
+    ) -> Self {
+        Self {
+            source: Some(Box::new(source)),
+            ..Self::new(scenario, index, message)
         }
     }
 
@@ -78,7 +95,7 @@ pub fn make_policy(scenario: &Scenario) -> Result<BoxedPolicy, RunError> {
             config.navigation = scenario.navigation_config();
             Unswdst1Policy::new(config, scenario.planning_bounds())
                 .map(|p| Box::new(p) as BoxedPolicy)
-                .map_err(|e| RunError::new(scenario, 0, e.to_string()))
+                .map_err(|e| RunError::caused(scenario, 0, "cannot build the UNSWDST1 policy", e))
         }
     }
 }
@@ -93,7 +110,7 @@ pub fn initial_setup(scenario: &Scenario, seed: u64) -> Result<Setup, RunError> 
     rng.set_stream(STREAM_SPAWN);
     let f = &scenario.flock;
     let sheep = spawn_uniform(f.n, f.spawn_min, f.spawn_max, &scenario.obstacles, &mut rng)
-        .map_err(|e| RunError::new(scenario, 0, e.to_string()))?;
+        .map_err(|e| RunError::caused(scenario, 0, "cannot spawn the flock", e))?;
     Ok(Setup {
         params: scenario.model.clone(),
         dogs: vec![scenario.dog_start_for(&sheep)],
@@ -153,8 +170,8 @@ pub fn run_with_seed<R: Recorder + ?Sized>(
     };
     let setup = initial_setup(scenario, seed).map_err(with_index)?;
     let mut policy = make_policy(scenario).map_err(with_index)?;
-    let mut sim =
-        Simulation::new(setup, seed).map_err(|e| RunError::new(scenario, index, e.to_string()))?;
+    let mut sim = Simulation::new(setup, seed)
+        .map_err(|e| RunError::caused(scenario, index, "invalid initial state", e))?;
     let outcome = sim.run(&mut policy, recorder);
     if let Some(d) = outcome.diverged {
         // Never a result with non-finite numbers in it: an error naming the step and agent.

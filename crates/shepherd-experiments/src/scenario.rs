@@ -50,7 +50,7 @@
 
 use serde::{Deserialize, Serialize};
 use shepherd_flock::{default_step_cap, Circle, ModelKind, ModelParams, SuccessCriterion, Vec2};
-use shepherd_planning::{FieldBounds, NavigationConfig, PolicyError, Unswdst1Config};
+use shepherd_planning::{FieldBounds, NavigationConfig, Unswdst1Config};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::fmt::Write as _;
@@ -839,13 +839,13 @@ impl Scenario {
         self.check_spawn_room()?;
         if let Err(e) = self.model.validate() {
             return Err(Issue::new(
-                format!("model.{}", e.field),
-                format!("{} (got {})", e.reason, e.value),
+                format!("model.{}", e.field()),
+                format!("{} (got {})", e.reason(), e.value()),
                 format!(
                     "remove it for the default, {}",
                     default_entry(
                         ModelParams::for_kind(self.model.kind),
-                        e.field,
+                        e.field(),
                         "see ModelParams",
                         "see ModelParams"
                     )
@@ -870,8 +870,8 @@ impl Scenario {
             }
         }
         if let Err(e) = self.planner.validate() {
-            return Err(match e {
-                PolicyError::InvalidSetting { field, reason } => Issue::new(
+            return Err(match (e.field(), e.reason()) {
+                (Some(field), Some(reason)) => Issue::new(
                     format!("planner.{field}"),
                     reason,
                     format!(
@@ -884,7 +884,7 @@ impl Scenario {
                         )
                     ),
                 ),
-                PolicyError::InvalidBounds => Issue::new(
+                _ => Issue::new(
                     "field",
                     "is not a valid planning box",
                     "make field.max larger than field.min on both axes",

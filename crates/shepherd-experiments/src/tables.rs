@@ -23,12 +23,22 @@ pub enum ExperimentError {
     /// A file could not be written.
     #[error(transparent)]
     Output(#[from] crate::output::OutputError),
-    /// A planner call failed.
-    #[error("planning failed: {0}")]
-    Plan(String),
-    /// An animation could not be encoded.
-    #[error("cannot encode the animation: {0}")]
-    Animation(String),
+    /// The UNSWDST1 policy could not be built (its settings or bounds; the cause is the
+    /// source).
+    #[error("cannot build the UNSWDST1 policy")]
+    Policy(#[source] shepherd_planning::PolicyError),
+    /// The initial state was rejected (the cause is the source).
+    #[error("invalid initial state")]
+    Setup(#[source] shepherd_flock::SetupError),
+    /// A planner call failed (the cause is the source).
+    #[error("planning failed")]
+    Plan(#[source] shepherd_planning::PlanError),
+    /// `plan --stage 1` found no stage-1 plan at the initial state (why, and the fix).
+    #[error("planning failed: no stage-1 plan at the initial state: {0}")]
+    NoStage1Plan(&'static str),
+    /// An animation could not be encoded (the cause is the source).
+    #[error("cannot encode the animation")]
+    Animation(#[source] gif::EncodingError),
 }
 
 /// One cell group of a table: one policy on one row, ours beside the paper's.

@@ -1034,7 +1034,13 @@ fn check_run(scenario: &Scenario, seed: u64, out: &mut Outcome) {
         }
         Ok(Err(e)) => {
             let offset = s.dog_offset_from_flock.is_some();
-            let what = if offset && e.to_string().contains("starts inside obstacle") {
+            // The whole chain: the run's layer, then its cause (the setup's message).
+            let chain =
+                std::iter::successors(Some(&e as &dyn std::error::Error), |e| (*e).source())
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+                    .join(": ");
+            let what = if offset && chain.contains("starts inside obstacle") {
                 known!(
                     REQUIRE_RUN_STARTS_WITH_DOG_OFFSET,
                     "an accepted file's run did not start"
@@ -1042,7 +1048,7 @@ fn check_run(scenario: &Scenario, seed: u64, out: &mut Outcome) {
             } else {
                 "an accepted file's run did not start"
             };
-            out.findings.push((what, e.to_string()));
+            out.findings.push((what, chain));
             return;
         }
         Ok(Ok(r)) => r,

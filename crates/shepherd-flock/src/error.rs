@@ -203,7 +203,10 @@ mod tests {
             index: 3,
         });
         assert_eq!(e.to_string(), "Sheep 3 starts outside the paddock");
-        assert_eq!((e.agent(), e.obstacle()), (Some((AgentKind::Sheep, 3)), None));
+        assert_eq!(
+            (e.agent(), e.obstacle()),
+            (Some((AgentKind::Sheep, 3)), None)
+        );
         let e = SetupError::new(SetupErrorKind::NoSheep);
         assert_eq!(e.to_string(), "the flock is empty (N must be at least 1)");
         assert_eq!((e.agent(), e.obstacle()), (None, None));

@@ -52,16 +52,13 @@ pub use dog::{
     furthest_sheep, gcm, herd_radius, in_unswdst_band, strombom_collect_target,
     unswdst_collect_target,
 };
-pub use obstacles::{obstacle_repulsion, resolve_position, MAX_RESOLVE_PASSES};
 pub use error::{ParamsError, SetupError, SpawnError};
+pub use obstacles::{obstacle_repulsion, resolve_position, MAX_RESOLVE_PASSES};
 pub use params::{ModelKind, ModelParams, NeighbourRule, MAX_LENGTH, MAX_WEIGHT};
 pub use policy::{DogCommand, DogMode, HerdingPolicy, StrombomPolicy, UnswdstPolicy, WorldView};
 pub use rand_chacha::ChaCha8Rng;
 pub use record::{AgentRecord, Frame, NoRecorder, Recorder, Trajectory, TrajectoryFrame};
-pub use scene::{
-    default_step_cap, spawn_uniform, AgentKind, Field, Goal, Setup, 
-    SuccessCriterion,
-};
+pub use scene::{default_step_cap, spawn_uniform, AgentKind, Field, Goal, Setup, SuccessCriterion};
 pub use shepherd_geom::math::Vec2;
 pub use shepherd_geom::Circle;
 pub use simulation::{Divergence, ModeCounts, RunOutcome, Simulation};

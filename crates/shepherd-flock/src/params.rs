@@ -2,9 +2,9 @@
 //! terms) and their validation.
 
 use crate::dog::point_behind;
+use crate::error::ParamsError;
 use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
-use crate::error::ParamsError;
 
 /// Which herding model moves the agents. Both share [`ModelParams`]; each reads the fields that
 /// [`ModelParams::keys`] lists for it and has its own published defaults
@@ -288,7 +288,11 @@ impl ModelParams {
         let [lo, hi] = self.initial_velocity;
         for value in [lo, hi] {
             if !value.is_finite() {
-                return Err(ParamsError::new("initial_velocity", value, "must be finite"));
+                return Err(ParamsError::new(
+                    "initial_velocity",
+                    value,
+                    "must be finite",
+                ));
             }
             if value.abs() > MAX_WEIGHT {
                 return Err(ParamsError {
@@ -299,7 +303,11 @@ impl ModelParams {
             }
         }
         if lo > hi {
-            return Err(ParamsError::new("initial_velocity", lo, "the lower bound must not exceed the upper one"));
+            return Err(ParamsError::new(
+                "initial_velocity",
+                lo,
+                "the lower bound must not exceed the upper one",
+            ));
         }
         let p = self.graze_probability;
         if !(0.0..=1.0).contains(&p) {
@@ -315,8 +323,16 @@ impl ModelParams {
                 value: f,
                 reason: "fraction must be in (0, 1]",
             }),
-            NeighbourRule::Count(0) => Err(ParamsError::new("neighbours", 0.0, "count must be at least 1")),
-            NeighbourRule::Count(k) if k > 1_000_000 => Err(ParamsError::new("neighbours", k as f64, "count must be at most 1000000")),
+            NeighbourRule::Count(0) => Err(ParamsError::new(
+                "neighbours",
+                0.0,
+                "count must be at least 1",
+            )),
+            NeighbourRule::Count(k) if k > 1_000_000 => Err(ParamsError::new(
+                "neighbours",
+                k as f64,
+                "count must be at most 1000000",
+            )),
             _ => Ok(()),
         }
     }

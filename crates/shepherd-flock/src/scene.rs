@@ -153,10 +153,16 @@ impl Setup {
         } in agent_records(&self.sheep, &self.dogs)
         {
             if !p.is_finite() {
-                return Err(SetupError::new(SetupErrorKind::NonFiniteAgent { kind, index }));
+                return Err(SetupError::new(SetupErrorKind::NonFiniteAgent {
+                    kind,
+                    index,
+                }));
             }
             if !self.field.contains(p) {
-                return Err(SetupError::new(SetupErrorKind::AgentOutsideField { kind, index }));
+                return Err(SetupError::new(SetupErrorKind::AgentOutsideField {
+                    kind,
+                    index,
+                }));
             }
             if let Some(obstacle) = self.obstacles.iter().position(|o| o.contains(p)) {
                 return Err(SetupError::new(SetupErrorKind::AgentInsideObstacle {
@@ -302,7 +308,10 @@ mod tests {
         );
         let mut s = base();
         s.goal.region.center = Vec2::new(19.0, 20.0);
-        assert_eq!(s.validate(), Err(SetupError::new(SetupErrorKind::GoalInsideObstacle(0))));
+        assert_eq!(
+            s.validate(),
+            Err(SetupError::new(SetupErrorKind::GoalInsideObstacle(0)))
+        );
         let mut s = base();
         s.field = Field::Paddock {
             min: Vec2::ZERO,
@@ -323,6 +332,9 @@ mod tests {
         ));
         let mut s = base();
         s.obstacles[0].radius = f64::NAN;
-        assert_eq!(s.validate(), Err(SetupError::new(SetupErrorKind::InvalidObstacle(0))));
+        assert_eq!(
+            s.validate(),
+            Err(SetupError::new(SetupErrorKind::InvalidObstacle(0)))
+        );
     }
 }

@@ -2,12 +2,12 @@
 
 use crate::authors::{authors_velocities, fix_boundary, initial_velocities};
 use crate::dog::{dog_must_stop, flock_spread, gcm};
+use crate::error::SetupError;
 use crate::forces::{sheep_headings, SheepScratch};
 use crate::obstacles::{obstacle_repulsion, resolve_position};
 use crate::params::{ModelKind, ModelParams};
 use crate::policy::{DogMode, HerdingPolicy, WorldView};
 use crate::record::{Frame, Recorder};
-use crate::error::SetupError;
 use crate::scene::{AgentKind, Field, Goal, Setup};
 use crate::vecmath::{random_unit, unit};
 use rand::SeedableRng;

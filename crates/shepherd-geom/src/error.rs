@@ -109,7 +109,10 @@ mod tests {
         let cause = SplineError::new(SplineErrorKind::Overflow);
         let e = PathError::from(cause.clone());
         // Its own layer only: the spline's message is the source's.
-        assert_eq!(e.to_string(), "the path's coordinate spline could not be built");
+        assert_eq!(
+            e.to_string(),
+            "the path's coordinate spline could not be built"
+        );
         assert_eq!(e.spline_error(), Some(&cause));
         let source = e.source().expect("a source");
         assert_eq!(source.downcast_ref::<SplineError>(), Some(&cause));
@@ -119,7 +122,10 @@ mod tests {
     #[test]
     fn path_errors_of_its_own_have_no_source() {
         let e = crate::PathSampler::with_samples(3, 1).unwrap_err();
-        assert_eq!(e.to_string(), "a sampled path needs at least 2 samples, got 1");
+        assert_eq!(
+            e.to_string(),
+            "a sampled path needs at least 2 samples, got 1"
+        );
         assert!(e.source().is_none());
         assert!(e.spline_error().is_none());
     }

@@ -40,8 +40,8 @@ mod segment;
 mod spline;
 
 pub use circle::Circle;
-pub use math::{Real, Vec2};
 pub use error::{PathError, SplineError};
+pub use math::{Real, Vec2};
 pub use path::{PathSampler, DEFAULT_SAMPLES, MAX_WEIGHTS};
 pub use segment::{closest_point_on_segment, point_segment_distance, polyline_length};
 pub use spline::CubicSpline;

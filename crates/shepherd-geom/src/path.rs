@@ -1,7 +1,7 @@
 //! The paper's way-point path: splines through start, way-points and target, sampled.
 
-use crate::math::{Real, Vec2};
 use crate::error::{PathError, PathErrorKind};
+use crate::math::{Real, Vec2};
 use crate::spline::CubicSpline;
 
 /// The number of samples the paper uses (`p_max = 100`).

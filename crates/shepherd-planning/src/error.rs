@@ -44,9 +44,8 @@ impl ExactError {
     /// The circle at fault: not finite and positive, or containing the start or the target.
     pub fn circle(&self) -> Option<usize> {
         match self.kind {
-            ExactErrorKind::InvalidCircle { index } | ExactErrorKind::EndpointInside { index, .. } => {
-                Some(index)
-            }
+            ExactErrorKind::InvalidCircle { index }
+            | ExactErrorKind::EndpointInside { index, .. } => Some(index),
             _ => None,
         }
     }
@@ -304,7 +303,10 @@ mod tests {
     }
 
     fn de_config_error() -> ConfigError {
-        shepherd_de::De::builder().population(2).build().unwrap_err()
+        shepherd_de::De::builder()
+            .population(2)
+            .build()
+            .unwrap_err()
     }
 
     #[test]
@@ -317,7 +319,10 @@ mod tests {
         assert_eq!((e.endpoint(), e.circle()), (Some("target"), Some(3)));
         assert!(!e.is_unreachable() && e.circle_count().is_none() && e.source().is_none());
         let e = ExactError::new(ExactErrorKind::TooManyCircles { got: 9, max: 8 });
-        assert_eq!(e.to_string(), "the exact reference takes at most 8 circles, got 9");
+        assert_eq!(
+            e.to_string(),
+            "the exact reference takes at most 8 circles, got 9"
+        );
         assert_eq!((e.circle_count(), e.circle()), (Some(9), None));
         let e = ExactError::new(ExactErrorKind::Unreachable);
         assert!(e.is_unreachable());
@@ -381,7 +386,10 @@ mod tests {
     #[test]
     fn policy_error_accessors_and_source() {
         let e = PolicyError::setting("samples", "must be in 2..=10");
-        assert_eq!(e.to_string(), "invalid UNSWDST1 setting `samples`: must be in 2..=10");
+        assert_eq!(
+            e.to_string(),
+            "invalid UNSWDST1 setting `samples`: must be in 2..=10"
+        );
         assert_eq!(e.field(), Some("samples"));
         assert_eq!(e.reason().as_deref(), Some("must be in 2..=10"));
         assert!(e.source().is_none());
@@ -398,6 +406,9 @@ mod tests {
         );
         let e = PolicyError::new(PolicyErrorKind::InvalidBounds);
         assert_eq!((e.field(), e.reason()), (None, None));
-        assert_eq!(e.to_string(), "the field bounds must be finite with min < max");
+        assert_eq!(
+            e.to_string(),
+            "the field bounds must be finite with min < max"
+        );
     }
 }

@@ -54,7 +54,7 @@ pub use navigate::{
 };
 pub use planner::{plan, plan_stage1, plan_stage2, ExactComparison, PlanReport, PlannerConfig};
 pub use policy::{
-    place_driving_point, DrivingPointRule, PlanStage, PolicyPlan, ResolvedSettings,
-    Stage1Pace, Unswdst1Config, Unswdst1Policy, Unswdst1Stats,
+    place_driving_point, DrivingPointRule, PlanStage, PolicyPlan, ResolvedSettings, Stage1Pace,
+    Unswdst1Config, Unswdst1Policy, Unswdst1Stats,
 };
 pub use problem::{PathConfig, PathProblem, MAX_CIRCLES, MAX_SAMPLES};

@@ -144,9 +144,11 @@ fn endpoint_inside_is_an_error() {
     let e = exact_shortest_path(v(10.0, 0.0), v(5.5, 0.0), &circles, 1.0).unwrap_err();
     assert_eq!((e.endpoint(), e.circle()), (Some("target"), Some(0)));
     let e = exact_shortest_path(v(f64::NAN, 0.0), v(1.0, 0.0), &[], 0.0).unwrap_err();
-    assert_eq!(e.to_string(), "invalid input: start and target must be finite");
-    let e = exact_shortest_path(v(10.0, 0.0), v(20.0, 0.0), &[c(0.0, 0.0, 0.0)], 0.0)
-        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "invalid input: start and target must be finite"
+    );
+    let e = exact_shortest_path(v(10.0, 0.0), v(20.0, 0.0), &[c(0.0, 0.0, 0.0)], 0.0).unwrap_err();
     assert_eq!((e.endpoint(), e.circle()), (None, Some(0)));
     assert!(!e.is_unreachable());
 }

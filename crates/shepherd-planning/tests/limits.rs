@@ -7,9 +7,9 @@
 use proptest::prelude::*;
 use shepherd_flock::{gcm, Circle, Field, Goal, ModelParams, SuccessCriterion, Vec2, WorldView};
 use shepherd_planning::{
-    exact_shortest_path, place_driving_point, plan_stage2, DrivingPointRule,
-    FieldBounds, PathProblem, PlannerConfig, ProblemError, Unswdst1Config,
-    Unswdst1Policy, MAX_CIRCLES, MAX_EXACT_CIRCLES,
+    exact_shortest_path, place_driving_point, plan_stage2, DrivingPointRule, FieldBounds,
+    PathProblem, PlannerConfig, ProblemError, Unswdst1Config, Unswdst1Policy, MAX_CIRCLES,
+    MAX_EXACT_CIRCLES,
 };
 
 const FIELD: FieldBounds = FieldBounds::square(200.0);
@@ -401,8 +401,8 @@ fn too_many_circles_are_typed_errors() {
     )
     .is_ok());
     // The exact reference: its own (lower) limit.
-    let e = exact_shortest_path(start, Vec2::ZERO, &over[..MAX_EXACT_CIRCLES + 1], 0.0)
-        .unwrap_err();
+    let e =
+        exact_shortest_path(start, Vec2::ZERO, &over[..MAX_EXACT_CIRCLES + 1], 0.0).unwrap_err();
     assert_eq!(e.circle_count(), Some(MAX_EXACT_CIRCLES + 1));
     assert_eq!(
         e.to_string(),

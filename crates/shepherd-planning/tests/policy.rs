@@ -709,10 +709,13 @@ fn config_from_toml_and_validation() {
         }),
         "stage2_replan_interval"
     );
-    let e = Unswdst1Policy::new(d(), FieldBounds::new(Vec2::ZERO, Vec2::new(0.0, 5.0)))
-        .unwrap_err();
+    let e =
+        Unswdst1Policy::new(d(), FieldBounds::new(Vec2::ZERO, Vec2::new(0.0, 5.0))).unwrap_err();
     assert_eq!(e.field(), None);
-    assert_eq!(e.to_string(), "the field bounds must be finite with min < max");
+    assert_eq!(
+        e.to_string(),
+        "the field bounds must be finite with min < max"
+    );
     assert_eq!(policy().name(), "unswdst1");
 }
 

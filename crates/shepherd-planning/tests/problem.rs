@@ -162,7 +162,10 @@ fn construction_errors() {
     );
     let e = PathProblem::new(v(f64::NAN, 1.0), t, &[], 0.0, FIELD, ok).unwrap_err();
     assert_eq!(e.endpoint(), Some("start"));
-    assert_eq!(e.to_string(), "the start must be finite and inside the field");
+    assert_eq!(
+        e.to_string(),
+        "the start must be finite and inside the field"
+    );
     let e = PathProblem::new(s, v(101.0, 5.0), &[], 0.0, FIELD, ok).unwrap_err();
     assert_eq!(e.endpoint(), Some("target"));
     assert_eq!(
@@ -175,8 +178,8 @@ fn construction_errors() {
     assert_eq!(e.samples(), Some(100_000));
     let zero = Circle::new(v(5.0, 5.0), 0.0);
     let nan = Circle::new(v(f64::NAN, 5.0), 1.0);
-    let e = PathProblem::new(s, t, &[Circle::new(v(5.0, 5.0), 1.0), zero], 0.0, FIELD, ok)
-        .unwrap_err();
+    let e =
+        PathProblem::new(s, t, &[Circle::new(v(5.0, 5.0), 1.0), zero], 0.0, FIELD, ok).unwrap_err();
     assert_eq!(e.circle(), Some(1));
     assert_eq!(
         e.to_string(),

@@ -38,7 +38,9 @@ pub fn exact_shortest_path(
     clearance: f64,
 ) -> Result<ExactPath, ExactError> {
     if !start.is_finite() || !target.is_finite() {
-        return Err(ExactError::new(ExactErrorKind::InvalidInput("start and target must be finite")));
+        return Err(ExactError::new(ExactErrorKind::InvalidInput(
+            "start and target must be finite",
+        )));
     }
     if !(clearance.is_finite() && clearance >= 0.0) {
         return Err(ExactError::new(ExactErrorKind::InvalidInput(
@@ -63,7 +65,10 @@ pub fn exact_shortest_path(
             // The graph's own test, with its touching tolerance (relative 1e-9): an endpoint
             // on the boundary up to rounding is not inside.
             if graph::strictly_inside(p, c) {
-                return Err(ExactError::new(ExactErrorKind::EndpointInside { which, index }));
+                return Err(ExactError::new(ExactErrorKind::EndpointInside {
+                    which,
+                    index,
+                }));
             }
         }
     }

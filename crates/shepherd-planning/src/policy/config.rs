@@ -1,12 +1,12 @@
 //! The UNSWDST1 policy's settings (the `[planner]` section of a scenario) and their validation.
 
+use crate::error::{PolicyError, PolicyErrorKind};
 use crate::initial::InitialPaths;
 use crate::navigate::NavigationConfig;
 use crate::planner::PlannerConfig;
 use crate::problem::{PathConfig, MAX_SAMPLES};
 use serde::{Deserialize, Serialize};
 use shepherd_flock::ModelParams;
-use crate::error::{PolicyError, PolicyErrorKind};
 
 /// How the dog moves along its stage-1 path.
 ///
