@@ -58,8 +58,9 @@ impl ExactError {
         }
     }
 
-    /// The number of circles given, if it exceeds [`MAX_EXACT_CIRCLES`]
-    /// (crate::MAX_EXACT_CIRCLES) (the visibility graph costs O(n³) time and O(n²) memory).
+    /// The number of circles given, if it exceeds
+    /// [`MAX_EXACT_CIRCLES`](crate::MAX_EXACT_CIRCLES) (the visibility graph costs O(n³) time
+    /// and O(n²) memory).
     pub fn circle_count(&self) -> Option<usize> {
         match self.kind {
             ExactErrorKind::TooManyCircles { got, .. } => Some(got),
@@ -129,8 +130,8 @@ impl ProblemError {
         }
     }
 
-    /// The requested sample count, if it is below 2 or above [`MAX_SAMPLES`]
-    /// (crate::MAX_SAMPLES).
+    /// The requested sample count, if it is below 2 or above
+    /// [`MAX_SAMPLES`](crate::MAX_SAMPLES).
     pub fn samples(&self) -> Option<usize> {
         match self.kind {
             ProblemErrorKind::Samples { got, .. } => Some(got),
