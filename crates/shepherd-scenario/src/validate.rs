@@ -4,7 +4,7 @@
 use crate::schema::{Scenario, MAX_COORD, MAX_OBSTACLES, MAX_RUNS, MAX_SEED, MAX_SHEEP, MAX_STEPS};
 use serde::Serialize;
 use shepherd_flock::{ModelParams, Vec2};
-use shepherd_planning::{NavigationConfig, PolicyError, Unswdst1Config};
+use shepherd_planning::{NavigationConfig, Unswdst1Config};
 use std::fmt;
 
 /// A problem found by [`Scenario::validate`]: the dotted field path, the message and the fix.
@@ -321,13 +321,13 @@ impl Scenario {
         self.check_spawn_room()?;
         if let Err(e) = self.model.validate() {
             return Err(Issue::new(
-                format!("model.{}", e.field),
-                format!("{} (got {})", e.reason, e.value),
+                format!("model.{}", e.field()),
+                format!("{} (got {})", e.reason(), e.value()),
                 format!(
                     "remove it for the default, {}",
                     default_entry(
                         ModelParams::for_kind(self.model.kind),
-                        e.field,
+                        e.field(),
                         "see ModelParams",
                         "see ModelParams"
                     )
@@ -352,8 +352,8 @@ impl Scenario {
             }
         }
         if let Err(e) = self.planner.validate() {
-            return Err(match e {
-                PolicyError::InvalidSetting { field, reason } => Issue::new(
+            return Err(match (e.field(), e.reason()) {
+                (Some(field), Some(reason)) => Issue::new(
                     format!("planner.{field}"),
                     reason,
                     format!(
@@ -366,7 +366,7 @@ impl Scenario {
                         )
                     ),
                 ),
-                PolicyError::InvalidBounds => Issue::new(
+                _ => Issue::new(
                     "field",
                     "is not a valid planning box",
                     "make field.max larger than field.min on both axes",
