@@ -29,6 +29,10 @@ use std::io::{IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+mod completions;
+mod global;
+mod json;
+
 #[derive(Parser)]
 #[command(
     name = "shepherd",
@@ -38,6 +42,8 @@ use std::time::Instant;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    #[command(flatten)]
+    global: global::GlobalArgs,
 }
 
 #[derive(Subcommand)]
@@ -59,11 +65,18 @@ enum Command {
         /// The same as `--record none`.
         #[arg(long)]
         no_trajectory: bool,
+        /// Print the run's summary and the files written as one JSON document on stdout.
+        #[arg(long)]
+        json: bool,
     },
     /// Check a scenario file and explain what is wrong with it.
     Validate {
         /// The scenario file (TOML).
         config: PathBuf,
+        /// Print the verdict (and the error's line, field, message and hint) as one JSON
+        /// document on stdout.
+        #[arg(long)]
+        json: bool,
     },
     /// The planner alone on a scenario's initial state; prints length, violation, the exact
     /// optimum and their ratio, and writes plan.svg.
@@ -79,6 +92,10 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out/plan")]
         out: PathBuf,
+        /// Print the plan (way-points, length, feasibility, exact optimum, files) as one JSON
+        /// document on stdout.
+        #[arg(long)]
+        json: bool,
     },
     /// Reproduce the paper's tables; with no table named, both, plus figures and report.md.
     Reproduce {
@@ -94,6 +111,9 @@ enum Command {
         /// (`table2-paced`, `authors-table2-dog-step`; with no table named).
         #[arg(long)]
         variants: bool,
+        /// Print the tables and the files written as one JSON document on stdout.
+        #[arg(long)]
+        json: bool,
     },
     /// Run the robustness suite (every policy on seeded random obstacle layouts); write
     /// robustness.md and robustness.json.
@@ -123,6 +143,16 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out/robustness")]
         out: PathBuf,
+        /// Print the totals, the acceptance checks and the files written as one JSON
+        /// document on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print a shell completion script on stdout (e.g. `shepherd completions bash >
+    /// ~/.local/share/bash-completion/completions/shepherd`).
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
     },
 }
 
@@ -208,6 +238,9 @@ impl std::error::Error for NoSuccess {}
 /// Prints `text` and a newline on stdout; a closed pipe is [`ClosedPipe`], any other failure
 /// (e.g. a full disk) an error.
 fn say(text: impl std::fmt::Display) -> Result<()> {
+    if !global::human() {
+        return Ok(());
+    }
     let mut out = std::io::stdout().lock();
     match writeln!(out, "{text}").and_then(|()| out.flush()) {
         Ok(()) => Ok(()),
@@ -247,32 +280,53 @@ fn main() -> std::process::ExitCode {
     }
 }
 
+/// Applies the global options and runs the command; with `--json`, a failed command's error
+/// document goes to stdout (`main` still prints the error line on stderr and sets the exit
+/// code).
 fn dispatch(cli: Cli) -> Result<()> {
-    match cli.command {
+    let json = cli.command.json();
+    global::set_mode(cli.global.quiet, json);
+    let name = cli.command.name();
+    let config = cli.command.config().map(Path::to_path_buf);
+    let result = cli.global.apply().and_then(|()| run_command(cli.command));
+    if let Err(e) = &result {
+        if json && !e.is::<ClosedPipe>() && !e.is::<NoSuccess>() {
+            // Nothing more can be said if stdout fails too: the error line still goes out.
+            let _ = json::print(&json::error_document(name, config.as_deref(), e));
+        }
+    }
+    result
+}
+
+fn run_command(command: Command) -> Result<()> {
+    match command {
         Command::Run {
             config,
             seed,
             out,
             record,
             no_trajectory,
+            json: _,
         } => cmd_run(
             &config,
             seed,
             if no_trajectory { Record::None } else { record },
             &out,
         ),
-        Command::Validate { config } => cmd_validate(&config),
+        Command::Validate { config, json: _ } => cmd_validate(&config),
         Command::Plan {
             config,
             stage,
             seed,
             out,
+            json: _,
         } => cmd_plan(&config, stage, seed, &out),
         Command::Reproduce {
             table,
             runs,
             out,
             variants,
+            json: _,
         } => cmd_reproduce(table, runs, variants, &out),
         Command::Robustness {
             size,
@@ -283,6 +337,7 @@ fn dispatch(cli: Cli) -> Result<()> {
             model,
             seed,
             out,
+            json: _,
         } => {
             let mut spec = match size {
                 SizeArg::Ci => SuiteSpec::ci(),
@@ -310,6 +365,7 @@ fn dispatch(cli: Cli) -> Result<()> {
             spec.base_seed = seed;
             cmd_robustness(&spec, &out)
         }
+        Command::Completions { shell } => completions::print(shell),
     }
 }
 
@@ -328,6 +384,9 @@ fn command_line() -> Vec<String> {
 
 fn cmd_validate(config: &Path) -> Result<()> {
     let s = load(config)?;
+    if global::json() {
+        json::print(&json::validate(config, &s))?;
+    }
     say(format_args!(
         "ok: {} — {} policy, N = {}, {} obstacle(s), {} field {}×{}, goal ({}, {}) r = {} ({}), step cap {}, {} run(s), seed {}",
         config.display(),
@@ -424,6 +483,9 @@ fn cmd_run(config: &Path, seed: Option<u64>, record: Record, out: &Path) -> Resu
         &[("run", elapsed)],
         &files,
     )?;
+    if global::json() {
+        json::print(&json::run(config, &summary, out, o.success))?;
+    }
     say(format_args!(
         "{} ({}, N = {}, seed {seed}): {} in {} steps (cap {}, {} criterion; {}/{} sheep in goal, final spread {:.1}); wrote {}/{{summary.json,trajectory.csv,field.svg,manifest.json}}",
         scenario.name,
@@ -481,6 +543,9 @@ fn cmd_plan(config: &Path, stage: u8, seed: Option<u64>, out: &Path) -> Result<(
         &[("plan", elapsed)],
         std::slice::from_ref(&file),
     )?;
+    if global::json() {
+        json::print(&json::plan(config, &scenario, &plan, seed, out, &file))?;
+    }
     say(format_args!(
         "{} stage {stage} (seed {seed}): from ({:.1}, {:.1}) to ({:.1}, {:.1}); DE length {:.3}, violation {} ({}), {exact}; {} evaluations in {:.2} s; wrote {}",
         scenario.name,
@@ -511,7 +576,7 @@ fn violation_text(v: f64) -> String {
 
 fn progress_bar(total: usize) -> ProgressBar {
     let bar = ProgressBar::new(total as u64);
-    if std::io::stderr().is_terminal() {
+    if global::progress() && std::io::stderr().is_terminal() {
         bar.set_draw_target(ProgressDrawTarget::stderr());
         if let Ok(style) =
             ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs {msg}")
@@ -545,6 +610,9 @@ fn cmd_robustness(spec: &SuiteSpec, out: &Path) -> Result<()> {
         &[("runs", runs_s), ("total", total_s)],
         &files,
     )?;
+    if global::json() {
+        json::print(&json::robustness(out, total, &report, &files))?;
+    }
     say(summary_markdown(&report))?;
     let acceptance = acceptance_markdown(&report);
     if !acceptance.is_empty() {
@@ -662,6 +730,9 @@ fn cmd_reproduce(
     timings.push(("total".into(), total_s));
     let timings: Vec<(&str, f64)> = timings.iter().map(|(k, v)| (k.as_str(), *v)).collect();
     write_manifest(out, &command_line(), None, &timings, &written)?;
+    if global::json() {
+        json::print(&json::reproduce(out, total, &tables, &written))?;
+    }
     say(format_args!(
         "took {total_s:.1} s; wrote in {}: {}, manifest.json",
         out.display(),
