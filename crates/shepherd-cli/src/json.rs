@@ -63,6 +63,11 @@ fn path(p: &Path) -> String {
     p.display().to_string()
 }
 
+/// Every file of `files` (relative to `out`) as a path under `out`.
+fn paths(out: &Path, files: &[String]) -> Vec<String> {
+    files.iter().map(|f| path(&out.join(f))).collect()
+}
+
 fn point(p: Vec2) -> Value {
     json!([p.x, p.y])
 }
@@ -211,7 +216,8 @@ pub(crate) fn plan(
     })
 }
 
-/// `reproduce`: every table (as its `tableK.json`) and the files written.
+/// `reproduce`: every table (as its `tableK.json`) and the files written (paths under `out`,
+/// the manifest apart).
 pub(crate) fn reproduce(out: &Path, runs: usize, tables: &[ReproTable], files: &[String]) -> Value {
     let tables: Vec<Value> = tables
         .iter()
@@ -225,12 +231,13 @@ pub(crate) fn reproduce(out: &Path, runs: usize, tables: &[ReproTable], files: &
         "runs": runs,
         "threads": rayon::current_num_threads(),
         "tables": tables,
-        "files": files,
+        "files": paths(out, files),
         "manifest": path(&out.join(shepherd_experiments::MANIFEST)),
     })
 }
 
-/// `robustness`: what was run, the per-policy totals, the acceptance checks and the files.
+/// `robustness`: what was run, the per-policy totals, the acceptance checks and the files
+/// written (paths under `out`, the manifest apart).
 pub(crate) fn robustness(out: &Path, runs: usize, report: &SuiteReport, files: &[String]) -> Value {
     json!({
         "command": "robustness",
@@ -242,7 +249,7 @@ pub(crate) fn robustness(out: &Path, runs: usize, report: &SuiteReport, files: &
         "spec": serde_json::to_value(&report.spec).unwrap_or(Value::Null),
         "totals": serde_json::to_value(&report.totals).unwrap_or(Value::Null),
         "acceptance": serde_json::to_value(&report.acceptance).unwrap_or(Value::Null),
-        "files": files,
+        "files": paths(out, files),
         "manifest": path(&out.join(shepherd_experiments::MANIFEST)),
     })
 }
