@@ -122,7 +122,10 @@ fn validate_json_on_a_missing_file() {
     assert_eq!(doc["ok"], false);
     assert_eq!(doc["error"]["origin"], "/nonexistent/x.toml");
     assert!(doc["error"]["line"].is_null() && doc["error"]["field"].is_null());
-    assert!(doc["error"]["chain"].as_array().unwrap().len() >= 2, "{doc}");
+    assert!(
+        doc["error"]["chain"].as_array().unwrap().len() >= 2,
+        "{doc}"
+    );
     assert!(one_line(&out.stderr).starts_with("error: /nonexistent/x.toml: cannot read"));
 }
 
@@ -301,7 +304,15 @@ fn quiet_prints_nothing_but_errors() {
     let good = data("good.toml");
     let good = good.to_str().unwrap();
     for args in [
-        vec!["-q", "run", good, "--seed", "3", "--out", dir.to_str().unwrap()],
+        vec![
+            "-q",
+            "run",
+            good,
+            "--seed",
+            "3",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
         vec!["run", good, "--quiet", "--out", dir.to_str().unwrap()],
         vec!["validate", good, "-q"],
         vec![
@@ -315,7 +326,12 @@ fn quiet_prints_nothing_but_errors() {
         ],
     ] {
         let out = shepherd(&args);
-        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", text(&out.stderr));
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{args:?}: {}",
+            text(&out.stderr)
+        );
         assert!(out.stdout.is_empty(), "{args:?}: {}", text(&out.stdout));
         assert!(out.stderr.is_empty(), "{args:?}: {}", text(&out.stderr));
     }
@@ -338,7 +354,10 @@ fn threads_out_of_range_are_one_line_errors_before_any_work() {
     let good = data("good.toml");
     for (n, want) in [
         ("0", "error: --threads must be at least 1, got 0"),
-        ("100000", "error: --threads must be at most 1024, got 100000"),
+        (
+            "100000",
+            "error: --threads must be at most 1024, got 100000",
+        ),
     ] {
         for args in [
             vec!["--threads", n, "run", good.to_str().unwrap()],
@@ -417,7 +436,10 @@ fn threads_1_and_2_give_identical_results() {
     let (doc1, files1) = run("1");
     let (doc2, files2) = run("2");
     assert!(files1.contains_key("table1.json") && files1.contains_key("authors-table1_runs.csv"));
-    assert_eq!(files1, files2, "result files differ between 1 and 2 threads");
+    assert_eq!(
+        files1, files2,
+        "result files differ between 1 and 2 threads"
+    );
     assert_eq!(doc1, doc2);
     assert_eq!(doc1["tables"].as_array().unwrap().len(), 2);
     std::fs::remove_dir_all(&dir).unwrap();
@@ -462,6 +484,9 @@ fn completions_cover_every_subcommand_and_shell() {
         }
     }
     // --quiet does not silence what was asked for.
-    assert_eq!(shepherd(&["-q", "completions", "bash"]).stdout, bash.as_bytes());
+    assert_eq!(
+        shepherd(&["-q", "completions", "bash"]).stdout,
+        bash.as_bytes()
+    );
     assert_eq!(shepherd(&["completions", "tcsh"]).status.code(), Some(2));
 }
