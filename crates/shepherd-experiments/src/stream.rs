@@ -127,12 +127,12 @@ impl<W: Write> Recorder for CsvTrajectoryWriter<W> {
             modes: frame.modes.to_vec(),
             stopped: frame.stopped.to_vec(),
         };
-        self.written_last = self.rows && self.frames % self.every == 0;
+        self.written_last = self.rows && self.frames.is_multiple_of(self.every);
         if self.written_last {
             self.write_frame(&f);
         }
         self.frames += 1;
-        if f.step % self.stride == 0 {
+        if f.step.is_multiple_of(self.stride) {
             let agents = (f.sheep.len() + f.dogs.len()).max(1);
             let limit = (THINNED_POINTS / agents).clamp(16, THINNED_FRAMES);
             self.thinned.frames.push(f.clone());

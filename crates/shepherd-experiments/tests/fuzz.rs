@@ -1149,7 +1149,7 @@ fn check_file(bytes: &[u8], origin: &str, seed: u64, run: bool) -> Outcome {
     let text = std::str::from_utf8(bytes).ok();
     if let Some(t) = text {
         // One file in eight also goes through the file system.
-        if run && seed % 8 == 0 {
+        if run && seed.is_multiple_of(8) {
             check_load_agrees(t, origin, &mut out);
         }
     }

@@ -38,7 +38,7 @@ fn main() {
     policy.reset();
     while !sim.is_success() && sim.steps() < 2000 {
         sim.step(policy);
-        if sim.steps() % k == 0 {
+        if sim.steps().is_multiple_of(k) {
             println!(
                 "{:5} gcm {:7.2} {:7.2} spread {:6.2} dog {:7.2} {:7.2} {:?} stopped {}",
                 sim.steps(),

@@ -406,7 +406,7 @@ impl Problem for PathProblem {
     }
 
     fn bounds(&self, j: usize) -> (f64, f64) {
-        if j % 2 == 0 {
+        if j.is_multiple_of(2) {
             (self.bounds.min.x, self.bounds.max.x)
         } else {
             (self.bounds.min.y, self.bounds.max.y)

@@ -258,7 +258,7 @@ impl Navigator {
         self.anchor = Some((anchor, since));
         let stalled_for = w.step - since;
         self.stats.longest_stall = self.stats.longest_stall.max(stalled_for);
-        if stalled_for > 0 && stalled_for % self.config.stall_steps == 0 {
+        if stalled_for > 0 && stalled_for.is_multiple_of(self.config.stall_steps) {
             self.stats.stalls += 1;
             self.stall_pending = true;
         }
