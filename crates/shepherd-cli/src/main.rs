@@ -280,10 +280,9 @@ fn main() -> std::process::ExitCode {
     }
 }
 
-/// Applies the global options and runs the command; with `--json`, a failed command's error
-/// document goes to stdout (`main` still prints the error line on stderr and sets the exit
-/// code).
 fn dispatch(cli: Cli) -> Result<()> {
+    // The global options, then the command; with `--json`, a failed command's error document
+    // goes to stdout (`main` still prints the error line on stderr and sets the exit code).
     let json = cli.command.json();
     global::set_mode(cli.global.quiet, json);
     let name = cli.command.name();
