@@ -76,8 +76,8 @@ fn point(p: Vec2) -> Value {
 ///
 /// With a [`ScenarioError`] anywhere in the cause chain, `message`, `origin` (the file),
 /// `line`, `field` and `hint` are its accessors' (`line`, `field`, `hint` null when it has
-/// none); otherwise `message` is the error's own text and the others are null. `chain` is the
-/// text of every layer, outermost first.
+/// none); otherwise `message` is the error and its causes on one line (`a: b: c`) and the
+/// others are null. `chain` is the text of every layer, outermost first.
 pub(crate) fn error_object(e: &anyhow::Error) -> Value {
     let chain: Vec<String> = e.chain().map(ToString::to_string).collect();
     let non_empty = |s: &str| (!s.is_empty()).then(|| s.to_string());
@@ -91,7 +91,7 @@ pub(crate) fn error_object(e: &anyhow::Error) -> Value {
             "chain": chain,
         }),
         None => json!({
-            "message": e.to_string(),
+            "message": chain.join(": ").replace('\n', " "),
             "origin": null,
             "line": null,
             "field": null,
