@@ -290,31 +290,27 @@ fn detour_circles(
     // sort is stable.
     near.sort_by(|a, b| a.0.total_cmp(&b.0));
     near.truncate(MAX_DETOUR_SHEEP);
-    // A circle round the dog is cut back to pass just inside it (as [`route_step`]'s growth
-    // is; an obstacle not below its own radius): a dog inside a sheep's stop disc — where an
-    // escape leaves it when the sheep follows — would otherwise have no route at all and head
-    // straight back into the sheep (measured: 21-dense N = 80, an escape every 15 steps for
-    // 1 300 steps). A target inside a circle is not: [`route_step`] moves it to the edge,
-    // so the dog walks round to the sheep's far side.
-    let cut = |c: Circle, floor: f64| {
-        let d = dog.distance(c.center);
-        let r = if d < c.radius {
-            (d * (1.0 - 1e-9)).max(floor)
-        } else {
-            c.radius
-        };
+    // A circle round the dog or the target is cut back to pass just inside it (as
+    // [`route_step`]'s growth is): a dog inside a sheep's stop disc — where an escape leaves
+    // it when the sheep follows — would otherwise have no route at all and head straight back
+    // into the sheep (measured: 21-dense N = 80, escapes every 15 steps for 1 300 steps).
+    let cut = |c: Circle| {
+        let mut r = c.radius;
+        for p in [dog, target] {
+            let d = p.distance(c.center);
+            if d < r {
+                r = d * (1.0 - 1e-9);
+            }
+        }
         Circle::new(c.center, r)
     };
-    w.obstacles
-        .iter()
-        .filter(|o| o.radius > 0.0)
-        .map(|o| cut(Circle::new(o.center, o.radius + clearance), o.radius))
-        .chain(
-            near.into_iter()
-                .map(|(_, s)| cut(Circle::new(s, disc), 0.0)),
-        )
-        .filter(|c| c.radius > 0.0)
-        .collect()
+    let mut circles = grown(w.obstacles, clearance, dog, target);
+    circles.extend(
+        near.into_iter()
+            .map(|(_, s)| cut(Circle::new(s, disc)))
+            .filter(|c| c.radius > 0.0),
+    );
+    circles
 }
 
 /// Any policy with its moves steered by a [`Navigator`] per dog: how the reactive policies
