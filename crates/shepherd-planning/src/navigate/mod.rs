@@ -290,27 +290,12 @@ fn detour_circles(
     // sort is stable.
     near.sort_by(|a, b| a.0.total_cmp(&b.0));
     near.truncate(MAX_DETOUR_SHEEP);
-    // A circle round the dog or the target is cut back to pass just inside it (as
-    // [`route_step`]'s growth is): a dog inside a sheep's stop disc — where an escape leaves
-    // it when the sheep follows — would otherwise have no route at all and head straight back
-    // into the sheep (measured: 21-dense N = 80, escapes every 15 steps for 1 300 steps).
-    let cut = |c: Circle| {
-        let mut r = c.radius;
-        for p in [dog, target] {
-            let d = p.distance(c.center);
-            if d < r {
-                r = d * (1.0 - 1e-9);
-            }
-        }
-        Circle::new(c.center, r)
-    };
-    let mut circles = grown(w.obstacles, clearance, dog, target);
-    circles.extend(
-        near.into_iter()
-            .map(|(_, s)| cut(Circle::new(s, disc)))
-            .filter(|c| c.radius > 0.0),
-    );
-    circles
+    w.obstacles
+        .iter()
+        .filter(|o| o.radius > 0.0)
+        .map(|o| Circle::new(o.center, o.radius + clearance))
+        .chain(near.into_iter().map(|(_, s)| Circle::new(s, disc)))
+        .collect()
 }
 
 /// Any policy with its moves steered by a [`Navigator`] per dog: how the reactive policies
@@ -426,33 +411,6 @@ mod tests {
             params,
             step: 0,
             gcm: shepherd_flock::gcm(sheep),
-        }
-    }
-
-    #[test]
-    fn a_detour_from_inside_a_stop_disc_goes_round_the_sheep() {
-        // The dog 3 south of a sheep (inside its stop disc, radius 6 + 0.75), the target 20
-        // north beyond it, an obstacle to the east within the clearance of the dog.
-        let sheep = [Vec2::new(0.0, 3.0)];
-        let dog = [Vec2::ZERO];
-        let obstacles = [Circle::new(Vec2::new(8.0, 0.0), 4.0)];
-        let (params, goal) = (ModelParams::default(), far_goal());
-        let w = view(&sheep, &dog, &obstacles, &params, &goal);
-        let target = Vec2::new(0.0, 20.0);
-        let circles = detour_circles(&w, dog[0], target, 5.75);
-        // Both cut back to pass just inside the dog: the sheep's disc to 3, the obstacle's
-        // growth to 8 (not below its radius).
-        assert_eq!(circles.len(), 2);
-        assert!((circles[0].radius - 8.0).abs() < 1e-6, "{:?}", circles[0]);
-        assert!((circles[1].radius - 3.0).abs() < 1e-6, "{:?}", circles[1]);
-        // A route exists (before the cut: none, and the dog headed straight into the sheep),
-        // round the sheep's west side, away from the obstacle.
-        match route_step(dog[0], target, &circles, 0.0, 1.5) {
-            RouteStep::Around { next, length, .. } => {
-                assert!(next.x < -0.5, "{next:?}");
-                assert!(length > 20.0, "{length}");
-            }
-            other => panic!("{other:?}"),
         }
     }
 
