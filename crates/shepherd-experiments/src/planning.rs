@@ -5,9 +5,9 @@ use crate::render::{extent, Palette, SvgCanvas};
 use crate::runner::initial_setup;
 use crate::tables::{aligned, column_widths, ExperimentError};
 use rand::SeedableRng;
-use shepherd_flock::{ChaCha8Rng, Circle, HerdingPolicy, Simulation, Vec2};
+use shepherd_flock::{ChaCha8Rng, Circle, Simulation, Vec2};
 use shepherd_planning::{
-    exact_shortest_path, plan_stage2, ExactError, ExactPath, PlanReport, PlanStage, Unswdst1Policy,
+    exact_shortest_path, ExactError, ExactPath, PlanReport, PlanStage, Unswdst1Policy,
 };
 use shepherd_scenario::Scenario;
 
@@ -16,6 +16,9 @@ use shepherd_scenario::Scenario;
 pub struct InitialPlan {
     /// Which stage.
     pub stage: PlanStage,
+    /// The step of the run at which it was planned (0 unless stage 1 waited for the dog to
+    /// leave the flock).
+    pub step: u64,
     /// Start of the path (stage 1: the dog; stage 2: the GCM).
     pub start: Vec2,
     /// End of the path (stage 1: the driving point; stage 2: the goal).
@@ -25,7 +28,7 @@ pub struct InitialPlan {
     pub circles: Vec<Circle>,
     /// The clearance kept from every circle (stage 1: 0; stage 2: the flock radius).
     pub offset: f64,
-    /// The sheep of the initial state.
+    /// The sheep when it was planned.
     pub sheep: Vec<Vec2>,
     /// The DE's result.
     pub report: PlanReport,
@@ -112,96 +115,86 @@ impl InitialPlan {
     }
 }
 
-/// Plans stage `stage` on the initial state of `scenario` for run seed `seed`, with the
-/// scenario's `[planner]` settings.
+/// Plans stage `stage` as the UNSWDST1 policy does in the run of `scenario` with seed `seed`,
+/// with the scenario's `[planner]` settings: [`Unswdst1Policy::plan`] with the run's policy
+/// stream ([`shepherd_flock::streams::POLICY`]), so the plan is the one `shepherd run` makes.
 ///
-/// Stage 1 is the UNSWDST1 policy's own first decision (driving point placement, safety
-/// circles, inflated obstacles, DE seed from the policy's stream). Stage 2 plans from the GCM
-/// to the goal with the flock radius the policy would use
-/// ([`Unswdst1Policy::stage2_flock_radii`]).
+/// Stage 1 is the policy's first stage-1 plan of the run: on the initial state, or — when
+/// the dog starts inside a sheep's safety circle and the policy collects first — at the step
+/// it first plans (the run is simulated up to it; [`InitialPlan::step`]). Stage 2 plans on
+/// the initial state (the GCM to the goal with the flock radius the policy would use,
+/// [`Unswdst1Policy::stage2_flock_radii`]).
 ///
 /// # Errors
-/// No stage-1 plan (the dog starts inside a sheep's safety circle, or no driving point fits),
-/// invalid planner settings, or a planner error.
+/// No stage-1 plan in the whole run (the policy went to stage 2 first, or no driving point
+/// fits), invalid planner settings, or a planner error.
 pub fn plan_initial(
     scenario: &Scenario,
     stage: PlanStage,
     seed: u64,
 ) -> Result<InitialPlan, ExperimentError> {
     let setup = initial_setup(scenario, seed)?;
-    let sheep = setup.sheep.clone();
-    let sim = Simulation::new(setup, seed).map_err(ExperimentError::Setup)?;
-    let view = sim.view();
+    let mut sim = Simulation::new(setup, seed).map_err(ExperimentError::Setup)?;
     let mut policy = Unswdst1Policy::new(scenario.planner.clone(), scenario.planning_bounds())
         .map_err(ExperimentError::Policy)?;
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(2);
-    match stage {
+    let plan = match stage {
         PlanStage::Stage1 => {
-            policy.decide(&view, 0, &mut rng);
+            // The run itself, up to the step of its first stage-1 plan: the policy draws its
+            // DE seeds from the simulation's own policy stream.
+            let cap = sim.goal().max_steps;
+            while policy.last_stage1_plan().is_none()
+                && policy.stage() == PlanStage::Stage1
+                && sim.steps() < cap
+                && !sim.is_success()
+            {
+                sim.step(&mut policy);
+            }
             let Some(plan) = policy.last_stage1_plan() else {
                 let st = policy.stats();
-                // (`run` accepts such a scenario: UNSWDST1 then acts as UNSWDST until stage 1
-                // can be planned; `plan` has nothing to show.)
-                let why = if st.dog_in_safety_circle > 0 {
-                    "the dog starts inside a sheep's safety circle (move dog.start farther from flock.spawn_min..spawn_max than planner.safety_radius, or plan stage 2 with --stage 2)"
-                } else if st.no_driving_point > 0 {
+                let why = if st.no_driving_point > 0 {
                     "no driving point fits in the field (enlarge the field, or lower planner.driving_margin or planner.safety_radius)"
+                } else if st.dog_in_safety_circle > 0 {
+                    "UNSWDST1 never plans stage 1 in this run: the dog starts inside a sheep's safety circle and is in contact with the flock until stage 2 starts (plan stage 2 with --stage 2, or move dog.start farther than planner.safety_radius from flock.spawn_min..spawn_max)"
                 } else {
-                    "the policy made no plan"
+                    "UNSWDST1 never plans stage 1 in this run (plan stage 2 with --stage 2)"
                 };
-                return Err(ExperimentError::NoStage1Plan(why));
+                return Err(ExperimentError::NoPlan(why));
             };
-            let circles: Vec<Circle> = plan
-                .sheep
+            plan.clone()
+        }
+        PlanStage::Stage2 => {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            rng.set_stream(shepherd_flock::streams::POLICY);
+            let view = sim.view();
+            match policy.plan(&view, PlanStage::Stage2, &mut rng) {
+                Some(plan) => plan.clone(),
+                None => return Err(ExperimentError::NoPlan("the stage-2 planner failed at the initial state (see the policy's plan_errors)")),
+            }
+        }
+    };
+    let (circles, offset) = match stage {
+        PlanStage::Stage1 => (
+            plan.sheep
                 .iter()
                 .map(|&s| Circle::new(s, plan.radius))
                 .chain(plan.obstacles.iter().copied())
-                .collect();
-            let exact = exact_shortest_path(plan.start, plan.target, &circles, 0.0);
-            Ok(InitialPlan {
-                stage,
-                start: plan.start,
-                target: plan.target,
-                circles,
-                offset: 0.0,
-                sheep,
-                report: plan.report.clone(),
-                exact,
-            })
-        }
-        PlanStage::Stage2 => {
-            let (_, radius) = policy.stage2_flock_radii(&view);
-            let obstacles: Vec<Circle> = scenario
-                .obstacles
-                .iter()
-                .copied()
-                .filter(|o| o.radius > 0.0)
-                .collect();
-            let config = scenario.planner.planner();
-            let report = plan_stage2(
-                view.gcm,
-                scenario.goal.center,
-                &obstacles,
-                radius,
-                scenario.planning_bounds(),
-                &config,
-                crate::runner::run_seed(seed, 2),
-            )
-            .map_err(ExperimentError::Plan)?;
-            let exact = exact_shortest_path(view.gcm, scenario.goal.center, &obstacles, radius);
-            Ok(InitialPlan {
-                stage,
-                start: view.gcm,
-                target: scenario.goal.center,
-                circles: obstacles,
-                offset: radius,
-                sheep,
-                report,
-                exact,
-            })
-        }
-    }
+                .collect::<Vec<_>>(),
+            0.0,
+        ),
+        PlanStage::Stage2 => (plan.obstacles.clone(), plan.radius),
+    };
+    let exact = exact_shortest_path(plan.start, plan.target, &circles, offset);
+    Ok(InitialPlan {
+        stage,
+        step: plan.step,
+        start: plan.start,
+        target: plan.target,
+        circles,
+        offset,
+        sheep: plan.sheep,
+        report: plan.report,
+        exact,
+    })
 }
 
 /// One seed of a planner-quality table.
@@ -480,10 +473,43 @@ mod tests {
 
     #[test]
     fn stage1_from_inside_a_safety_circle_is_an_error() {
-        // A dog in the middle of the spawn square is within r_s = 65 of every sheep.
+        // A dog in the middle of the spawn square is within r_s = 65 of every sheep: the run
+        // never plans stage 1 (the dog drives from inside the flock: stage 2 at once).
         let mut s = shepherd_scenario::builtin::table1().unwrap();
         s.dog_start = (s.flock.spawn_min + s.flock.spawn_max) / 2.0;
         let e = plan_initial(&s, PlanStage::Stage1, 1).unwrap_err();
+        assert!(e.to_string().contains("never plans stage 1"), "{e}");
         assert!(e.to_string().contains("safety circle"), "{e}");
+    }
+
+    #[test]
+    fn a_plan_is_the_one_the_run_makes() {
+        // The run's first stage-1 plan, from the run itself, and plan_initial's agree.
+        let s = shepherd_scenario::builtin::table2("13 large").unwrap();
+        let seed = crate::runner::run_seed(s.seed, 0);
+        let setup = initial_setup(&s, seed).unwrap();
+        let mut sim = Simulation::new(setup, seed).unwrap();
+        let mut policy = Unswdst1Policy::new(s.planner.clone(), s.planning_bounds()).unwrap();
+        sim.step(&mut policy);
+        let ran = policy
+            .last_stage1_plan()
+            .expect("planned at step 0")
+            .clone();
+        let p = plan_initial(&s, PlanStage::Stage1, seed).unwrap();
+        assert_eq!(p.step, 0);
+        assert_eq!(p.report, ran.report);
+        assert_eq!((p.start, p.target), (ran.start, ran.target));
+        // Stage 2 on the initial state: the policy's plan with the same stream.
+        let p2 = plan_initial(&s, PlanStage::Stage2, seed).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(shepherd_flock::streams::POLICY);
+        let sim = Simulation::new(initial_setup(&s, seed).unwrap(), seed).unwrap();
+        let mut fresh = Unswdst1Policy::new(s.planner.clone(), s.planning_bounds()).unwrap();
+        let direct = fresh
+            .plan(&sim.view(), PlanStage::Stage2, &mut rng)
+            .unwrap();
+        assert_eq!(p2.report, direct.report);
+        assert_eq!(p2.offset.to_bits(), direct.radius.to_bits());
+        assert_eq!(p2.target, s.goal.center);
     }
 }

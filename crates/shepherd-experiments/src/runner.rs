@@ -12,8 +12,9 @@ use shepherd_flock::{
 use shepherd_planning::{Navigated, Unswdst1Policy};
 use shepherd_scenario::{PolicyKind, Scenario};
 
-/// RNG stream used to spawn the flock (the simulation uses streams 0–2 of the same seed).
-const STREAM_SPAWN: u64 = 3;
+/// RNG stream used to spawn the flock (the simulation's own streams are the others of
+/// [`shepherd_flock::streams`]).
+const STREAM_SPAWN: u64 = shepherd_flock::streams::SPAWN;
 
 /// The seed of run `index` of a scenario whose base seed is `base`: SplitMix64 of the
 /// `index + 1`-th step of a Weyl sequence started at `base`, so neighbouring runs (and

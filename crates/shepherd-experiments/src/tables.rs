@@ -33,9 +33,9 @@ pub enum ExperimentError {
     /// A planner call failed (the cause is the source).
     #[error("planning failed")]
     Plan(#[source] shepherd_planning::PlanError),
-    /// `plan --stage 1` found no stage-1 plan at the initial state (why, and the fix).
-    #[error("planning failed: no stage-1 plan at the initial state: {0}")]
-    NoStage1Plan(&'static str),
+    /// `plan` found no plan for the stage (why, and the fix).
+    #[error("planning failed: {0}")]
+    NoPlan(&'static str),
     /// An animation could not be encoded (the cause is the source).
     #[error("cannot encode the animation")]
     Animation(#[source] gif::EncodingError),

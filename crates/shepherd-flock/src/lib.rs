@@ -66,7 +66,7 @@ pub use record::{AgentRecord, Frame, NoRecorder, Recorder, Trajectory, Trajector
 pub use scene::{default_step_cap, spawn_uniform, AgentKind, Field, Goal, Setup, SuccessCriterion};
 pub use shepherd_geom::math::Vec2;
 pub use shepherd_geom::Circle;
-pub use simulation::{Divergence, ModeCounts, RunOutcome, Simulation};
+pub use simulation::{streams, Divergence, ModeCounts, RunOutcome, Simulation};
 pub use vecmath::{random_unit, unit};
 
 /// The README's examples, compiled and run as doctests.

@@ -16,15 +16,24 @@ use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 
-/// RNG stream of the sheep's grazing coins and noise.
-const STREAM_SHEEP: u64 = 0;
-/// RNG stream of the dogs' noise.
-const STREAM_DOGS: u64 = 1;
-/// RNG stream given to the policy.
-const STREAM_POLICY: u64 = 2;
-/// RNG stream of the authors' model's initial sheep velocities (stream 3 is left to callers:
-/// `shepherd-experiments` spawns the flock from it).
-const STREAM_INIT: u64 = 4;
+/// The ChaCha8 streams of a run's seed (`ChaCha8Rng::seed_from_u64(seed)` then
+/// `set_stream(k)`): one per consumer, so that one consumer drawing more (a policy planning
+/// more often, a model with more noise) never shifts another's numbers. A caller that
+/// reproduces a part of a run — the policy's first plan, say — seeds the same stream.
+pub mod streams {
+    /// The sheep's grazing coins and noise.
+    pub const SHEEP: u64 = 0;
+    /// The dogs' noise.
+    pub const DOGS: u64 = 1;
+    /// The policy's ([`HerdingPolicy::decide`](crate::HerdingPolicy::decide)'s `rng`).
+    pub const POLICY: u64 = 2;
+    /// Left to callers: `shepherd-experiments` spawns the flock from it.
+    pub const SPAWN: u64 = 3;
+    /// The authors' model's initial sheep velocities.
+    pub const INIT: u64 = 4;
+}
+use streams::SHEEP as STREAM_SHEEP;
+use streams::{DOGS as STREAM_DOGS, INIT as STREAM_INIT, POLICY as STREAM_POLICY};
 
 /// How many dog-steps were spent in each mode during a run (summed over dogs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]

@@ -869,6 +869,77 @@ impl Unswdst1Policy {
     }
 
     /// Where dog 0 should go this step (before the navigator routes it).
+    /// The plan the policy makes for `stage` in world `w` — the one entry to UNSWDST1's
+    /// planning, used by the policy itself, `shepherd plan` and the planner-quality tables.
+    ///
+    /// Stage 1: the driving point placed and the dog's path planned among the sheep's safety
+    /// circles and the inflated obstacles (retried with the plain obstacles if infeasible);
+    /// stage 2: the flock's path from the GCM to the goal with the planned flock radius
+    /// ([`stage2_flock_radii`](Self::stage2_flock_radii)), the exact path followed instead
+    /// where the DE's is infeasible or too long ([`PolicyPlan::followed_exact`]). Every DE
+    /// seed is drawn from `rng`: pass the simulation's policy stream
+    /// ([`shepherd_flock::streams::POLICY`]) of a run's seed to get the plan that run makes.
+    /// The plan is also kept as the last plan of its stage, and the run's counters count it.
+    ///
+    /// `None` when no plan can be made: stage 1 with the dog inside a sheep's safety circle or
+    /// no driving point fitting ([`Unswdst1Stats::dog_in_safety_circle`],
+    /// [`Unswdst1Stats::no_driving_point`] say which), or a planner error
+    /// ([`Unswdst1Stats::plan_errors`]).
+    ///
+    /// ```
+    /// use rand::SeedableRng;
+    /// use shepherd_flock::{streams, ChaCha8Rng, Field, Goal, ModelParams, Setup, Simulation};
+    /// use shepherd_flock::SuccessCriterion;
+    /// use shepherd_geom::{Circle, Vec2};
+    /// use shepherd_planning::{FieldBounds, PlanStage, Unswdst1Config, Unswdst1Policy};
+    ///
+    /// let sheep = (0..10).map(|i| Vec2::new(80.0 + f64::from(i % 5), 80.0 + f64::from(i / 5)));
+    /// let setup = Setup {
+    ///     params: ModelParams::default(),
+    ///     sheep: sheep.collect(),
+    ///     dogs: vec![Vec2::ZERO],
+    ///     obstacles: vec![Circle::new(Vec2::new(40.0, 40.0), 8.0)],
+    ///     field: Field::Open,
+    ///     goal: Goal {
+    ///         region: Circle::new(Vec2::ZERO, 15.0),
+    ///         criterion: SuccessCriterion::AllSheep,
+    ///         max_steps: 1000,
+    ///     },
+    /// };
+    /// let sim = Simulation::new(setup, 7)?;
+    /// let bounds = FieldBounds::new(Vec2::splat(-50.0), Vec2::splat(150.0));
+    /// let mut policy = Unswdst1Policy::new(Unswdst1Config::default(), bounds)?;
+    /// let mut rng = ChaCha8Rng::seed_from_u64(7);
+    /// rng.set_stream(streams::POLICY);
+    /// let plan = policy.plan(&sim.view(), PlanStage::Stage2, &mut rng).expect("a plan");
+    /// assert!(plan.is_feasible());
+    /// assert_eq!(plan.target, Vec2::ZERO);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn plan(
+        &mut self,
+        w: &WorldView<'_>,
+        stage: PlanStage,
+        rng: &mut ChaCha8Rng,
+    ) -> Option<&PolicyPlan> {
+        match stage {
+            PlanStage::Stage1 => {
+                let s = self.config.resolved(w.params);
+                let before = self.stats.stage1_plans;
+                self.make_stage1(w, &s, rng);
+                // A DE run counted: `last_stage1` is this call's plan (the retry's, if the
+                // first was infeasible).
+                let planned = self.stats.stage1_plans > before;
+                self.last_stage1.as_ref().filter(|_| planned)
+            }
+            PlanStage::Stage2 => {
+                let radii = self.stage2_flock_radii(w);
+                self.make_stage2(w, radii, false, rng)?;
+                self.last_stage2.as_ref()
+            }
+        }
+    }
+
     fn plan_and_decide(&mut self, w: &WorldView<'_>, rng: &mut ChaCha8Rng) -> DogCommand {
         let s = self.config.resolved(w.params);
         if self.stage == PlanStage::Stage1 {
