@@ -4,7 +4,7 @@
 //! `cargo run --release --example plan_path -- [SEED]`
 
 use shepherd::geom::{Circle, Vec2};
-use shepherd::planning::{plan_stage2, FieldBounds, PlannerConfig};
+use shepherd::planning::{FieldBounds, PlannerConfig, Stage2Scene};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let seed: u64 = std::env::args()
@@ -21,15 +21,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         exact: true,
         ..PlannerConfig::default()
     };
-    let report = plan_stage2(
-        Vec2::new(80.0, 80.0),
-        Vec2::ZERO,
-        &obstacles,
-        8.0,
-        FieldBounds::square(200.0),
-        &config,
-        seed,
-    )?;
+    let report = Stage2Scene {
+        gcm: Vec2::new(80.0, 80.0),
+        goal: Vec2::ZERO,
+        obstacles: &obstacles,
+        flock_radius: 8.0,
+        bounds: FieldBounds::square(200.0),
+    }
+    .plan(&config, seed)?;
     println!(
         "DE path: length {:.3}, violation {}, {} evaluations",
         report.length, report.violation, report.evaluations

@@ -10,7 +10,7 @@
 //!     spawn_uniform, ChaCha8Rng, Circle, Field, Goal, ModelParams, NoRecorder, Setup,
 //!     Simulation, SuccessCriterion, UnswdstPolicy, Vec2,
 //! };
-//! use shepherd::planning::{plan_stage2, FieldBounds, PlannerConfig};
+//! use shepherd::planning::{Stage2Scene, FieldBounds, PlannerConfig};
 //! use rand::SeedableRng;
 //!
 //! // Herd 10 sheep past an obstacle with the paper's UNSWDST dog.
@@ -34,10 +34,14 @@
 //! println!("success: {}, steps: {}", outcome.success, outcome.steps);
 //!
 //! // Plan the flock's path (stage 2 of UNSWDST1) from the flock's centre to the goal.
-//! let plan = plan_stage2(
-//!     Vec2::splat(100.0), Vec2::splat(20.0), &obstacles, 5.0,
-//!     FieldBounds::square(200.0), &PlannerConfig::default(), 42,
-//! )?;
+//! let stage2 = Stage2Scene {
+//!     gcm: Vec2::splat(100.0),
+//!     goal: Vec2::splat(20.0),
+//!     obstacles: &obstacles,
+//!     flock_radius: 5.0,
+//!     bounds: FieldBounds::square(200.0),
+//! };
+//! let plan = stage2.plan(&PlannerConfig::default(), 42)?;
 //! assert!(plan.is_feasible());
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```

@@ -10,7 +10,7 @@ mod table2;
 
 use shepherd_flock::{Circle, Simulation, Vec2};
 use shepherd_planning::{
-    exact_shortest_path, plan_stage1, FieldBounds, InitialPaths, PlannerConfig, Unswdst1Config,
+    exact_shortest_path, FieldBounds, InitialPaths, PlannerConfig, Stage1Scene, Unswdst1Config,
     Unswdst1Policy,
 };
 
@@ -49,16 +49,15 @@ fn main() {
         let bounds = FieldBounds::new(field.min.min(p.target), field.max.max(p.target));
         let mut r: Vec<f64> = (0..20)
             .map(|s| {
-                let rep = plan_stage1(
-                    p.start,
-                    p.target,
-                    &p.sheep,
-                    p.radius,
-                    &p.obstacles,
+                let rep = Stage1Scene {
+                    dog: p.start,
+                    driving_point: p.target,
+                    sheep: &p.sheep,
+                    safety_radius: p.radius,
+                    obstacles: &p.obstacles,
                     bounds,
-                    &config,
-                    s,
-                )
+                }
+                .plan(&config, s)
                 .unwrap();
                 if rep.is_feasible() {
                     rep.length / exact

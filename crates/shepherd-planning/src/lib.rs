@@ -3,13 +3,20 @@
 //!
 //! ```
 //! use shepherd_geom::{Circle, Vec2};
-//! use shepherd_planning::{exact_shortest_path, plan_stage2, FieldBounds, PlannerConfig};
+//! use shepherd_planning::{exact_shortest_path, Stage2Scene, FieldBounds, PlannerConfig};
 //!
 //! // Stage 2: the flock (centre (80, 80), radius 5) to the goal (0, 0) past one obstacle.
 //! let obstacles = [Circle::new(Vec2::new(40.0, 40.0), 10.0)];
 //! let field = FieldBounds::square(200.0);
 //! let config = PlannerConfig { exact: true, ..PlannerConfig::default() }; // paper's budget
-//! let report = plan_stage2(Vec2::new(80.0, 80.0), Vec2::ZERO, &obstacles, 5.0, field, &config, 42)?;
+//! let stage2 = Stage2Scene {
+//!     gcm: Vec2::new(80.0, 80.0),
+//!     goal: Vec2::ZERO,
+//!     obstacles: &obstacles,
+//!     flock_radius: 5.0,
+//!     bounds: field,
+//! };
+//! let report = stage2.plan(&config, 42)?;
 //! assert!(report.is_feasible());
 //! assert_eq!(report.samples.len(), 100);
 //! let exact = report.exact.unwrap()?;
@@ -24,7 +31,8 @@
 //! - [`PathProblem`]: the paper's path problem ("Evaluation") as a [`shepherd_de::Problem`]:
 //!   stage 1 ([`PathProblem::stage1`], sheep safety circles + obstacles) and stage 2
 //!   ([`PathProblem::stage2`], obstacles kept clear of the flock circle).
-//! - [`plan`], [`plan_stage1`], [`plan_stage2`]: run the DE (population 30, 150 generations,
+//! - [`plan`], and [`Stage1Scene`] / [`Stage2Scene`] (a stage's scene as named fields, built
+//!   once; `.plan(&config, seed)`): run the DE (population 30, 150 generations,
 //!   `D = 3` by default) and report the path, optionally with the exact optimum.
 //! - [`exact_shortest_path`]: the shortest collision-free path among circles (tangent
 //!   visibility graph + Dijkstra).
@@ -52,7 +60,7 @@ pub use navigate::{
     route_step, routed_collecting_point, Navigated, NavigationConfig, NavigationStats, Navigator,
     RouteStep,
 };
-pub use planner::{plan, plan_stage1, plan_stage2, ExactComparison, PlanReport, PlannerConfig};
+pub use planner::{plan, ExactComparison, PlanReport, PlannerConfig, Stage1Scene, Stage2Scene};
 pub use policy::{
     place_driving_point, DrivingPointRule, PlanStage, PolicyPlan, ResolvedSettings, Stage1Pace,
     Unswdst1Config, Unswdst1Policy, Unswdst1Stats,

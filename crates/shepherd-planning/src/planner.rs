@@ -1,7 +1,7 @@
 //! Running the DE on a path problem, and comparing with the exact optimum.
 
 use crate::bounds::FieldBounds;
-use crate::error::{ExactError, PlanError, PlanErrorKind};
+use crate::error::{ExactError, PlanError, PlanErrorKind, ProblemError};
 use crate::exact::{exact_shortest_path, ExactPath};
 use crate::problem::{PathConfig, PathProblem};
 use shepherd_de::De;
@@ -118,48 +118,109 @@ pub fn plan(
     })
 }
 
-/// Stage 1: plans the dog's path from `dog` to the driving point, every sheep a circle of
-/// radius `safety_radius`, avoiding the obstacles.
+/// Stage 1's scene: the dog's path from `dog` to `driving_point`, every sheep a circle of
+/// radius `safety_radius`, round the obstacles, way-points in `bounds`. Built once, named
+/// fields instead of a row of positional arguments; [`problem`](Self::problem) gives its
+/// [`PathProblem`], [`plan`](Self::plan) runs the DE on it.
 ///
-/// # Errors
-/// As [`PathProblem::stage1`] and [`plan`].
-#[allow(clippy::too_many_arguments)]
-pub fn plan_stage1(
-    dog: Vec2,
-    driving_point: Vec2,
-    sheep: &[Vec2],
-    safety_radius: f64,
-    obstacles: &[Circle],
-    bounds: FieldBounds,
-    config: &PlannerConfig,
-    seed: u64,
-) -> Result<PlanReport, PlanError> {
-    let problem = PathProblem::stage1(
-        dog,
-        driving_point,
-        sheep,
-        safety_radius,
-        obstacles,
-        bounds,
-        config.path,
-    )?;
-    plan(&problem, config, seed)
+/// ```
+/// use shepherd_geom::{Circle, Vec2};
+/// use shepherd_planning::{FieldBounds, PlannerConfig, Stage1Scene};
+///
+/// let sheep = [Vec2::new(50.0, 52.0), Vec2::new(52.0, 50.0)];
+/// let scene = Stage1Scene {
+///     dog: Vec2::ZERO,
+///     driving_point: Vec2::new(80.0, 80.0),
+///     sheep: &sheep,
+///     safety_radius: 10.0,
+///     obstacles: &[Circle::new(Vec2::new(20.0, 0.0), 5.0)],
+///     bounds: FieldBounds::new(Vec2::splat(-20.0), Vec2::splat(120.0)),
+/// };
+/// let report = scene.plan(&PlannerConfig::default(), 1)?;
+/// assert!(report.is_feasible());
+/// // Round the sheep's circles: longer than the straight line.
+/// assert!(report.length > Vec2::ZERO.distance(Vec2::new(80.0, 80.0)));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stage1Scene<'a> {
+    /// Start: the dog.
+    pub dog: Vec2,
+    /// End: the driving point.
+    pub driving_point: Vec2,
+    /// The sheep (each the centre of a safety circle).
+    pub sheep: &'a [Vec2],
+    /// Radius of every sheep's safety circle.
+    pub safety_radius: f64,
+    /// The obstacles, as the path must avoid them.
+    pub obstacles: &'a [Circle],
+    /// Where the way-points are searched.
+    pub bounds: FieldBounds,
 }
 
-/// Stage 2: plans the flock's path from its centre of mass to the goal, keeping a circle of
-/// radius `flock_radius` clear of the obstacles.
-///
-/// # Errors
-/// As [`PathProblem::stage2`] and [`plan`].
-pub fn plan_stage2(
-    gcm: Vec2,
-    goal: Vec2,
-    obstacles: &[Circle],
-    flock_radius: f64,
-    bounds: FieldBounds,
-    config: &PlannerConfig,
-    seed: u64,
-) -> Result<PlanReport, PlanError> {
-    let problem = PathProblem::stage2(gcm, goal, obstacles, flock_radius, bounds, config.path)?;
-    plan(&problem, config, seed)
+impl Stage1Scene<'_> {
+    /// The path problem ([`PathProblem::stage1`]).
+    ///
+    /// # Errors
+    /// As [`PathProblem::stage1`].
+    pub fn problem(&self, config: PathConfig) -> Result<PathProblem, ProblemError> {
+        PathProblem::stage1(
+            self.dog,
+            self.driving_point,
+            self.sheep,
+            self.safety_radius,
+            self.obstacles,
+            self.bounds,
+            config,
+        )
+    }
+
+    /// The DE's plan with `seed` ([`plan`]).
+    ///
+    /// # Errors
+    /// As [`PathProblem::stage1`] and [`plan`].
+    pub fn plan(&self, config: &PlannerConfig, seed: u64) -> Result<PlanReport, PlanError> {
+        plan(&self.problem(config.path)?, config, seed)
+    }
+}
+
+/// Stage 2's scene: the flock's path from its centre of mass `gcm` to `goal`, keeping a circle
+/// of radius `flock_radius` clear of the obstacles, way-points in `bounds`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stage2Scene<'a> {
+    /// Start: the flock's global centre of mass.
+    pub gcm: Vec2,
+    /// End: the goal's centre.
+    pub goal: Vec2,
+    /// The obstacles.
+    pub obstacles: &'a [Circle],
+    /// The clearance the path keeps from every obstacle.
+    pub flock_radius: f64,
+    /// Where the way-points are searched.
+    pub bounds: FieldBounds,
+}
+
+impl Stage2Scene<'_> {
+    /// The path problem ([`PathProblem::stage2`]).
+    ///
+    /// # Errors
+    /// As [`PathProblem::stage2`].
+    pub fn problem(&self, config: PathConfig) -> Result<PathProblem, ProblemError> {
+        PathProblem::stage2(
+            self.gcm,
+            self.goal,
+            self.obstacles,
+            self.flock_radius,
+            self.bounds,
+            config,
+        )
+    }
+
+    /// The DE's plan with `seed` ([`plan`]).
+    ///
+    /// # Errors
+    /// As [`PathProblem::stage2`] and [`plan`].
+    pub fn plan(&self, config: &PlannerConfig, seed: u64) -> Result<PlanReport, PlanError> {
+        plan(&self.problem(config.path)?, config, seed)
+    }
 }

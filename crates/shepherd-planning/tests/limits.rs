@@ -7,8 +7,8 @@
 use proptest::prelude::*;
 use shepherd_flock::{gcm, Circle, Field, Goal, ModelParams, SuccessCriterion, Vec2, WorldView};
 use shepherd_planning::{
-    exact_shortest_path, place_driving_point, plan_stage2, DrivingPointRule, FieldBounds,
-    PathProblem, PlannerConfig, ProblemError, Unswdst1Config, Unswdst1Policy, MAX_CIRCLES,
+    exact_shortest_path, place_driving_point, DrivingPointRule, FieldBounds, PathProblem,
+    PlannerConfig, ProblemError, Stage2Scene, Unswdst1Config, Unswdst1Policy, MAX_CIRCLES,
     MAX_EXACT_CIRCLES,
 };
 
@@ -344,15 +344,14 @@ fn scatter(n: usize) -> Vec<Circle> {
 fn too_many_circles_are_typed_errors() {
     let too_many = scatter(10_000);
     let config = PlannerConfig::default();
-    let err = plan_stage2(
-        Vec2::new(100.0, 100.0),
-        Vec2::ZERO,
-        &too_many,
-        10.0,
-        FIELD,
-        &config,
-        1,
-    )
+    let err = Stage2Scene {
+        gcm: Vec2::new(100.0, 100.0),
+        goal: Vec2::ZERO,
+        obstacles: &too_many,
+        flock_radius: 10.0,
+        bounds: FIELD,
+    }
+    .plan(&config, 1)
     .unwrap_err();
     assert_eq!(
         err.problem_error().and_then(ProblemError::circle_count),

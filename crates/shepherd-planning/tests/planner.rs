@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 use shepherd_planning::{
-    plan, plan_stage1, plan_stage2, FieldBounds, PathConfig, PathProblem, PlannerConfig,
+    plan, FieldBounds, PathConfig, PathProblem, PlannerConfig, Stage1Scene, Stage2Scene,
 };
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -23,15 +23,39 @@ fn same_seed_same_report() {
         ..PlannerConfig::default()
     };
     let (gcm, r) = STAGE2_SCENES[0];
-    let a = plan_stage2(gcm, GOAL, &obstacles_13(), r, FIELD, &cfg, 3).unwrap();
-    let b = plan_stage2(gcm, GOAL, &obstacles_13(), r, FIELD, &cfg, 3).unwrap();
+    let a = Stage2Scene {
+        gcm,
+        goal: GOAL,
+        obstacles: &obstacles_13(),
+        flock_radius: r,
+        bounds: FIELD,
+    }
+    .plan(&cfg, 3)
+    .unwrap();
+    let b = Stage2Scene {
+        gcm,
+        goal: GOAL,
+        obstacles: &obstacles_13(),
+        flock_radius: r,
+        bounds: FIELD,
+    }
+    .plan(&cfg, 3)
+    .unwrap();
     assert_eq!(a.length.to_bits(), b.length.to_bits());
     assert_eq!(a.waypoints, b.waypoints);
     assert_eq!(a.samples.len(), 100);
     assert_eq!(a.waypoints.len(), 3);
     assert_eq!(a.evaluations, 30 * 21);
     assert!(a.exact.is_none());
-    let c = plan_stage2(gcm, GOAL, &obstacles_13(), r, FIELD, &cfg, 4).unwrap();
+    let c = Stage2Scene {
+        gcm,
+        goal: GOAL,
+        obstacles: &obstacles_13(),
+        flock_radius: r,
+        bounds: FIELD,
+    }
+    .plan(&cfg, 4)
+    .unwrap();
     assert_ne!(a.length.to_bits(), c.length.to_bits());
 }
 
@@ -51,7 +75,15 @@ fn stage2_de_is_within_3_percent_of_exact() {
     for (k, &(gcm, r)) in STAGE2_SCENES.iter().enumerate() {
         let mut ratios = Vec::new();
         for seed in 0..20 {
-            let rep = plan_stage2(gcm, GOAL, &obstacles_13(), r, FIELD, &cfg, seed).unwrap();
+            let rep = Stage2Scene {
+                gcm,
+                goal: GOAL,
+                obstacles: &obstacles_13(),
+                flock_radius: r,
+                bounds: FIELD,
+            }
+            .plan(&cfg, seed)
+            .unwrap();
             assert!(
                 rep.is_feasible(),
                 "scene {k} seed {seed} infeasible: {}",
@@ -81,16 +113,15 @@ fn stage1_plan_is_feasible_and_near_exact() {
         exact: true,
         ..PlannerConfig::default()
     };
-    let rep = plan_stage1(
-        Vec2::ZERO,
-        pd,
-        &sheep,
-        SAFETY_RADIUS,
-        &obstacles_13(),
-        FIELD,
-        &cfg,
-        1,
-    )
+    let rep = Stage1Scene {
+        dog: Vec2::ZERO,
+        driving_point: pd,
+        sheep: &sheep,
+        safety_radius: SAFETY_RADIUS,
+        obstacles: &obstacles_13(),
+        bounds: FIELD,
+    }
+    .plan(&cfg, 1)
     .unwrap();
     assert!(rep.is_feasible());
     let ratio = rep.exact.unwrap().unwrap().ratio;
@@ -104,15 +135,14 @@ fn start_inside_a_circle_reports_the_exact_error() {
         exact: true,
         ..PlannerConfig::default()
     };
-    let rep = plan_stage2(
-        Vec2::new(50.0, 50.0),
-        GOAL,
-        &[Circle::new(Vec2::new(55.0, 50.0), 10.0)],
-        0.0,
-        FIELD,
-        &cfg,
-        0,
-    )
+    let rep = Stage2Scene {
+        gcm: Vec2::new(50.0, 50.0),
+        goal: GOAL,
+        obstacles: &[Circle::new(Vec2::new(55.0, 50.0), 10.0)],
+        flock_radius: 0.0,
+        bounds: FIELD,
+    }
+    .plan(&cfg, 0)
     .unwrap();
     assert!(!rep.is_feasible());
     assert!(rep.exact.unwrap().is_err());

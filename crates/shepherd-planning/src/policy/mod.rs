@@ -11,7 +11,7 @@ pub use driving::{place_driving_point, DrivingPointRule};
 use crate::bounds::FieldBounds;
 use crate::error::{PolicyError, PolicyErrorKind};
 use crate::navigate::{route_step, routed_collecting_point, NavigationStats, Navigator, RouteStep};
-use crate::planner::{plan_stage1, plan_stage2, PlanReport, PlannerConfig};
+use crate::planner::{PlanReport, PlannerConfig, Stage1Scene, Stage2Scene};
 use rand::Rng;
 use shepherd_de::{feasibility_cmp, Evaluation};
 use shepherd_flock::{
@@ -267,7 +267,7 @@ enum Trigger {
 /// [`place_driving_point`] (on the ray from the goal through the GCM, `R_flock + r_safety +
 /// margin` from the GCM, turned by ±k·10° if outside the field or an inflated obstacle), so the
 /// end of the stage-1 problem is ≥ `r_safety + margin` from every sheep. The dog's path to it is
-/// planned by [`plan_stage1`] among every sheep's safety circle (radius
+/// planned by [`Stage1Scene`] among every sheep's safety circle (radius
 /// [`Unswdst1Config::safety_radius`], default `r_s`) and the obstacles inflated by
 /// [`Unswdst1Config::obstacle_clearance`], way-points searched in the field grown by
 /// [`Unswdst1Config::stage1_search_margin`] (open field: `safety_radius + clearance`, which
@@ -288,7 +288,7 @@ enum Trigger {
 /// nothing left to protect) and UNSWDST would drive, stage 2 starts.
 ///
 /// **Stage 2** (mode [`DogMode::DrivingPath`], or [`DogMode::Collecting`]). The flock's path
-/// from the GCM to the goal is planned by [`plan_stage2`] with the flock radius
+/// from the GCM to the goal is planned by [`Stage2Scene`] with the flock radius
 /// `R = min(R_flock, f(N)) + pad`, further capped by the clearance of the GCM and of the goal
 /// from the obstacles (so both ends are feasible). The sub-goal is the point of the sampled path
 /// `r_a·√N + lookahead_extra` (arc length) beyond the sample nearest to the GCM; once that is
@@ -631,10 +631,17 @@ impl Unswdst1Policy {
             let mut best: Option<(u64, PlanReport)> = None;
             for _ in 0..self.config.stage1_restarts {
                 let seed = rng.random::<u64>();
-                let report =
-                    plan_stage1(dog, pd, w.sheep, r, &obstacles, bounds, &self.planner, seed)
-                        .inspect_err(|_| self.stats.plan_errors += 1)
-                        .ok()?;
+                let report = Stage1Scene {
+                    dog,
+                    driving_point: pd,
+                    sheep: w.sheep,
+                    safety_radius: r,
+                    obstacles: &obstacles,
+                    bounds,
+                }
+                .plan(&self.planner, seed)
+                .inspect_err(|_| self.stats.plan_errors += 1)
+                .ok()?;
                 self.stats.stage1_plans += 1;
                 let better = best.as_ref().is_none_or(|(_, b)| {
                     feasibility_cmp(&evaluation(&report), &evaluation(b)).is_lt()
@@ -724,9 +731,16 @@ impl Unswdst1Policy {
         let bounds = including(including(self.bounds, w.gcm), goal);
         let obstacles = inflate(w.obstacles, 0.0);
         let seed = rng.random::<u64>();
-        let report = plan_stage2(w.gcm, goal, &obstacles, r, bounds, &self.planner, seed)
-            .inspect_err(|_| self.stats.plan_errors += 1)
-            .ok()?;
+        let report = Stage2Scene {
+            gcm: w.gcm,
+            goal,
+            obstacles: &obstacles,
+            flock_radius: r,
+            bounds,
+        }
+        .plan(&self.planner, seed)
+        .inspect_err(|_| self.stats.plan_errors += 1)
+        .ok()?;
         self.stats.stage2_plans += 1;
         if !report.is_feasible() {
             self.stats.stage2_infeasible += 1;
