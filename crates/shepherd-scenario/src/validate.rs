@@ -38,6 +38,8 @@ impl fmt::Display for Issue {
     }
 }
 
+impl std::error::Error for Issue {}
+
 impl Scenario {
     /// Checks every value; the first problem found is returned.
     ///

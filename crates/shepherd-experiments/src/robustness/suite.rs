@@ -199,14 +199,15 @@ pub enum SuiteError {
     #[error(transparent)]
     Base(#[from] ScenarioError),
     /// A layout's scenario (after the entry's patch) did not validate.
-    #[error("robustness layout {layout}, {entry}: {issue}")]
+    #[error("robustness layout {layout}, {entry}: the scenario is invalid")]
     Invalid {
         /// The layout's name.
         layout: String,
         /// The entry's label.
         entry: String,
-        /// What [`Scenario::validate`] said.
-        issue: String,
+        /// What [`Scenario::validate`] said (the source).
+        #[source]
+        issue: shepherd_scenario::Issue,
     },
     /// A run could not be started or diverged.
     #[error(transparent)]
@@ -262,7 +263,7 @@ pub fn layout_scenario(
     s.validate().map_err(|issue| SuiteError::Invalid {
         layout: layout.name.clone(),
         entry: entry.label.clone(),
-        issue: issue.to_string(),
+        issue,
     })?;
     Ok(s)
 }

@@ -232,6 +232,12 @@ fn robustness_variant_entries_patch_their_scenarios() {
         e.to_string().contains(&layout.name) && e.to_string().contains("broken"),
         "{e}"
     );
+    // The validation issue is the typed source, not a copy in the message.
+    let issue = std::error::Error::source(&e)
+        .and_then(|c| c.downcast_ref::<shepherd_scenario::Issue>())
+        .expect("the issue as source");
+    assert_eq!(issue.field, "flock.n");
+    assert!(!e.to_string().contains("flock.n"), "{e}");
     // The authors' model's base scene.
     let a = base_scenario(shepherd_flock::ModelKind::Authors).unwrap();
     assert_eq!(a.model.kind, shepherd_flock::ModelKind::Authors);
