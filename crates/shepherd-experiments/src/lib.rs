@@ -46,3 +46,8 @@ pub use tables::{
     run_tables, table1_plan, table2_other_pace_plan, table2_plan, ExperimentError, ReproTable,
     TableCell, TablePlan, TableRow,
 };
+
+/// The README's code blocks, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
