@@ -1,6 +1,6 @@
 //! Figures and per-run files: the field with every agent's track (SVG), a trajectory as CSV.
 
-use crate::render::{extent, Palette, SvgCanvas};
+use crate::render::{extent, LegendEntry, Palette, SvgCanvas, Swatch};
 use shepherd_flock::{AgentKind, Trajectory, Vec2};
 use shepherd_scenario::Scenario;
 use std::fmt::Write as _;
@@ -24,6 +24,9 @@ pub fn trajectory_csv(trajectory: &Trajectory) -> String {
     }
     out
 }
+
+/// Picture width of the field plots: 2 units a point at a column's width.
+pub(crate) const FIELD_WIDTH_PX: f64 = 2.0 * crate::render::COLUMN_PT;
 
 /// The world rectangle shown for a scenario: its field extent, grown to include its obstacles
 /// and goal and `extra` points (agents that left an open field), with a small margin.
@@ -51,9 +54,9 @@ pub(crate) fn trajectory_points(trajectory: &Trajectory) -> impl Iterator<Item =
 fn draw_scene(c: &mut SvgCanvas, scenario: &Scenario) {
     c.frame();
     let f = &scenario.field;
-    c.rectangle(f.min, f.max, "#444", 1.0, 0.6);
+    c.rectangle(f.min, f.max, "#444", 0.6, 0.6);
     let s = &scenario.flock;
-    c.rectangle(s.spawn_min, s.spawn_max, Palette::SHEEP, 0.8, 0.4);
+    c.rectangle(s.spawn_min, s.spawn_max, Palette::SHEEP, 0.6, 0.5);
     for o in &scenario.obstacles {
         c.circle(*o, Palette::OBSTACLE, 1.0);
     }
@@ -62,56 +65,83 @@ fn draw_scene(c: &mut SvgCanvas, scenario: &Scenario) {
     c.ring(goal, Palette::GOAL, false);
 }
 
+pub(crate) fn entry<'a>(swatch: Swatch, colour: &'a str, label: &'a str) -> LegendEntry<'a> {
+    LegendEntry {
+        swatch,
+        colour,
+        label,
+    }
+}
+
 /// The scenario alone (obstacles, goal, spawn rectangle, dog start): the paper's scenario
 /// figure.
 pub fn scenario_svg(scenario: &Scenario, title: &str, width_px: f64) -> String {
+    scenario_canvas(scenario, title, width_px).finish()
+}
+
+pub(crate) fn scenario_canvas(scenario: &Scenario, title: &str, width_px: f64) -> SvgCanvas {
     let (min, max) = view_box(scenario, [scenario.dog_start]);
     let mut c = SvgCanvas::new(min, max, width_px);
     c.title(title);
     draw_scene(&mut c, scenario);
-    c.dot(scenario.dog_start, 4.0, Palette::DOG);
-    c.legend(&[
-        (Palette::OBSTACLE, "obstacle"),
-        (Palette::GOAL, "goal"),
-        (Palette::SHEEP, "spawn region"),
-        (Palette::DOG, "dog start"),
-    ]);
-    c.finish()
+    c.dot(scenario.dog_start, 3.0, Palette::DOG);
+    let mut legend = vec![
+        entry(Swatch::Region, Palette::GOAL, "goal"),
+        entry(Swatch::Line, Palette::SHEEP, "spawn region"),
+        entry(Swatch::Dot, Palette::DOG, "dog start"),
+    ];
+    if !scenario.obstacles.is_empty() {
+        legend.insert(0, entry(Swatch::Fill, Palette::OBSTACLE, "obstacle"));
+    }
+    c.legend_entries(&legend);
+    c
 }
 
 /// The field with every agent's track: obstacles, goal, the sheep's tracks (thin, blue), the
 /// dog's (red), and the agents' final positions.
 pub fn trajectory_svg(scenario: &Scenario, trajectory: &Trajectory, title: &str) -> String {
+    trajectory_canvas(scenario, trajectory, title).finish()
+}
+
+pub(crate) fn trajectory_canvas(
+    scenario: &Scenario,
+    trajectory: &Trajectory,
+    title: &str,
+) -> SvgCanvas {
     let (min, max) = view_box(scenario, trajectory_points(trajectory));
-    let mut c = SvgCanvas::new(min, max, 600.0);
+    let mut c = SvgCanvas::new(min, max, FIELD_WIDTH_PX);
     c.title(title);
     draw_scene(&mut c, scenario);
+    let mut legend = vec![
+        entry(Swatch::Line, Palette::SHEEP, "sheep tracks"),
+        entry(Swatch::Line, Palette::DOG, "dog track"),
+        entry(Swatch::Dot, Palette::SHEEP, "sheep at the end"),
+        entry(Swatch::Region, Palette::GOAL, "goal"),
+    ];
+    if !scenario.obstacles.is_empty() {
+        legend.push(entry(Swatch::Fill, Palette::OBSTACLE, "obstacle"));
+    }
+    c.legend_entries(&legend);
     let Some(first) = trajectory.frames.first() else {
-        return c.finish();
+        return c;
     };
     for i in 0..first.sheep.len() {
         let track: Vec<Vec2> = trajectory.frames.iter().map(|f| f.sheep[i]).collect();
-        c.polyline(&track, Palette::SHEEP, 0.6, 0.5);
+        c.polyline(&track, Palette::SHEEP, 0.3, 0.45);
     }
     for d in 0..first.dogs.len() {
         let track: Vec<Vec2> = trajectory.frames.iter().map(|f| f.dogs[d]).collect();
-        c.polyline(&track, Palette::DOG, 1.2, 0.8);
+        c.polyline(&track, Palette::DOG, 0.7, 0.8);
     }
     if let Some(last) = trajectory.frames.last() {
         for &s in &last.sheep {
-            c.dot(s, 1.8, Palette::SHEEP);
+            c.dot(s, 1.3, Palette::SHEEP);
         }
         for &d in &last.dogs {
-            c.dot(d, 3.0, Palette::DOG);
+            c.dot(d, 2.5, Palette::DOG);
         }
     }
-    c.legend(&[
-        (Palette::SHEEP, "sheep tracks"),
-        (Palette::DOG, "dog track"),
-        (Palette::GOAL, "goal"),
-        (Palette::OBSTACLE, "obstacle"),
-    ]);
-    c.finish()
+    c
 }
 
 #[cfg(test)]

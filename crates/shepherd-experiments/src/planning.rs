@@ -1,7 +1,8 @@
 //! The planner alone on a scenario's initial state (`shepherd plan`): the DE path of stage 1
 //! or 2 as the UNSWDST1 policy would plan it, with shepherd-planning's exact optimum beside it.
 
-use crate::render::{extent, Palette, SvgCanvas};
+use crate::figures::{entry, FIELD_WIDTH_PX};
+use crate::render::{extent, Palette, SvgCanvas, Swatch};
 use crate::runner::initial_setup;
 use crate::tables::{aligned, column_widths, ExperimentError};
 use rand::SeedableRng;
@@ -56,6 +57,10 @@ impl InitialPlan {
     /// An SVG of the plan: the scenario's obstacles, the circles the path avoids, the sheep,
     /// the DE path (orange, with its way-points) and the exact optimum (dashed green).
     pub fn to_svg(&self, scenario: &Scenario, title: &str) -> String {
+        self.canvas(scenario, title).finish()
+    }
+
+    pub(crate) fn canvas(&self, scenario: &Scenario, title: &str) -> SvgCanvas {
         let exact_line = self.exact.as_ref().map(|e| e.polyline(1.0)).ok();
         let points = [
             scenario.field.min,
@@ -75,11 +80,11 @@ impl InitialPlan {
             .chain(scenario.obstacles.iter().copied())
             .chain([scenario.goal.region()]);
         let (min, max) = extent(points, circles, 0.02);
-        let mut c = SvgCanvas::new(min, max, 500.0);
+        let mut c = SvgCanvas::new(min, max, FIELD_WIDTH_PX);
         c.title(title);
         c.frame();
         let f = &scenario.field;
-        c.rectangle(f.min, f.max, "#444", 1.0, 0.6);
+        c.rectangle(f.min, f.max, "#444", 0.6, 0.6);
         for o in &scenario.obstacles {
             c.circle(*o, Palette::OBSTACLE, 1.0);
         }
@@ -93,25 +98,33 @@ impl InitialPlan {
         let goal = scenario.goal.region();
         c.ring(goal, Palette::GOAL, false);
         for &s in &self.sheep {
-            c.dot(s, 1.8, Palette::SHEEP);
+            c.dot(s, 1.3, Palette::SHEEP);
         }
         if let Some(line) = &exact_line {
-            c.polyline(line, Palette::GOAL, 2.0, 0.9);
+            c.polyline(line, Palette::GOAL, 1.2, 0.9);
         }
-        c.polyline(&self.report.samples, Palette::PATH, 2.0, 1.0);
+        c.polyline(&self.report.samples, Palette::PATH, 1.2, 1.0);
         for &w in &self.report.waypoints {
-            c.dot(w, 3.0, Palette::PATH);
+            c.dot(w, 2.0, Palette::PATH);
         }
-        c.dot(self.start, 4.0, Palette::DOG);
-        c.dot(self.target, 4.0, Palette::GOAL);
-        c.legend(&[
-            (Palette::PATH, "DE path and way-points"),
-            (Palette::GOAL, "exact optimum / goal"),
-            (Palette::GUIDE, "avoided circles (+ clearance)"),
-            (Palette::OBSTACLE, "obstacle"),
-            (Palette::SHEEP, "sheep"),
+        c.dot(self.start, 2.8, Palette::DOG);
+        c.dot(self.target, 2.8, Palette::GOAL);
+        c.legend_entries(&[
+            entry(Swatch::Line, Palette::PATH, "DE path"),
+            entry(Swatch::Dot, Palette::PATH, "way-points"),
+            entry(Swatch::Line, Palette::GOAL, "exact optimum"),
+            entry(Swatch::Dot, Palette::DOG, "start"),
+            entry(Swatch::Dot, Palette::GOAL, "target"),
+            entry(Swatch::Region, Palette::GOAL, "goal"),
+            entry(
+                Swatch::Dashed,
+                Palette::GUIDE,
+                "avoided circles (+ clearance)",
+            ),
+            entry(Swatch::Fill, Palette::OBSTACLE, "obstacle"),
+            entry(Swatch::Dot, Palette::SHEEP, "sheep"),
         ]);
-        c.finish()
+        c
     }
 }
 

@@ -77,6 +77,7 @@ pub(crate) fn table_chart(table: &ReproTable) -> BarChart {
             "{}: mean steps ± std",
             table.title.split(':').next().unwrap_or("")
         ),
+        x_label: table.label_headers.join(" · "),
         y_label: "steps to success".into(),
         series,
         groups,
@@ -125,6 +126,7 @@ pub(crate) fn animation(
     traj: &Trajectory,
     path: Vec<shepherd_flock::Vec2>,
     every: usize,
+    title: &str,
 ) -> Animation {
     let every = every.max(1);
     let n = traj.frames.len();
@@ -134,6 +136,7 @@ pub(crate) fn animation(
         .enumerate()
         .filter(|(i, _)| i % every == 0 || *i + 1 == n)
         .map(|(_, f)| AnimationFrame {
+            step: f.step,
             sheep: f.sheep.clone(),
             dogs: f.dogs.clone(),
         })
@@ -143,9 +146,11 @@ pub(crate) fn animation(
         trajectory_points(traj).chain(path.iter().copied()),
     );
     Animation {
+        title: title.into(),
+        last_step: traj.frames.last().map_or(0, |f| f.step),
         min,
         max,
-        width_px: 360,
+        width_px: 640,
         obstacles: scenario.obstacles.clone(),
         goal: Some(scenario.goal.region()),
         path,
@@ -259,9 +264,15 @@ pub fn write_figures(out: &Path, tables: &[ReproTable]) -> Result<Vec<Figure>, E
     if let Some(p) = policy.last_stage2_plan() {
         path.extend_from_slice(p.samples());
     }
-    let gif = animation(&s13p, &traj, path, 4)
-        .encode()
-        .map_err(ExperimentError::Animation)?;
+    let gif = animation(
+        &s13p,
+        &traj,
+        path,
+        4,
+        &format!("UNSWDST1, 13 large, N = {n}, run 0"),
+    )
+    .encode()
+    .map_err(ExperimentError::Animation)?;
     put(
         out,
         &mut figs,

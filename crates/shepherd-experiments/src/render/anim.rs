@@ -1,3 +1,4 @@
+use super::axis::nice_step;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 use std::borrow::Cow;
@@ -5,23 +6,30 @@ use std::borrow::Cow;
 /// The agents' positions at one instant of a run.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct AnimationFrame {
+    /// The simulation step shown.
+    pub step: u64,
     /// Sheep positions.
     pub sheep: Vec<Vec2>,
     /// Dog positions.
     pub dogs: Vec<Vec2>,
 }
 
-/// An animated GIF of a run: a static field (obstacles, goal, optional path) and moving agents.
+/// An animated GIF of a run: a static field (obstacles, goal, optional path) and moving agents,
+/// under a title and a step counter, over a legend with a scale bar.
 ///
-/// Rasterised by hand into a 7-colour palette: the frames are discs on a plain background, which
-/// LZW compresses to a few kilobytes per frame.
+/// Rasterised by hand into an 8-colour palette (text in an 8 × 8 bitmap font, doubled): the
+/// frames are discs on a plain background, which LZW compresses to a few kilobytes per frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Animation {
+    /// Title, above the field (ASCII; other characters are folded or shown as `?`).
+    pub title: String,
+    /// The run's last step, shown by the counter as `step k / last`.
+    pub last_step: u64,
     /// World rectangle shown, lower-left corner.
     pub min: Vec2,
     /// World rectangle shown, upper-right corner.
     pub max: Vec2,
-    /// Picture width in pixels (height follows the aspect ratio).
+    /// Width of the field in pixels (its height follows the aspect ratio).
     pub width_px: u16,
     /// Obstacles, drawn filled.
     pub obstacles: Vec<Circle>,
@@ -35,37 +43,90 @@ pub struct Animation {
     pub delay_cs: u16,
 }
 
-const BACKGROUND: u8 = 0;
+/// Palette indices.
+pub(crate) const BACKGROUND: u8 = 0;
 const OBSTACLE: u8 = 1;
-const GOAL: u8 = 2;
-const SHEEP: u8 = 3;
-const DOG: u8 = 4;
+pub(crate) const GOAL: u8 = 2;
+pub(crate) const SHEEP: u8 = 3;
+pub(crate) const DOG: u8 = 4;
 const PATH: u8 = 5;
-const PALETTE: [u8; 21] = [
+pub(crate) const INK: u8 = 6;
+const WHITE: u8 = 7;
+const PALETTE: [u8; 24] = [
     0xfb, 0xfb, 0xf5, // background
     0x8c, 0x8c, 0x8c, // obstacle
     0x2c, 0xa0, 0x2c, // goal
     0x1f, 0x77, 0xb4, // sheep
     0xd6, 0x27, 0x28, // dog
     0xff, 0x7f, 0x0e, // path
-    0x44, 0x44, 0x44, // spare
+    0x22, 0x22, 0x22, // text, frame, outlines
+    0xff, 0xff, 0xff, // white
 ];
+
+/// Text scale: each bit of the 8 × 8 font is a `TEXT_SCALE` × `TEXT_SCALE` block.
+const TEXT_SCALE: usize = 2;
+const GLYPH: usize = 8 * TEXT_SCALE;
+/// Radii in pixels: a sheep, a dog (and its outline).
+pub(crate) const SHEEP_RADIUS_PX: f64 = 3.0;
+pub(crate) const DOG_RADIUS_PX: f64 = 5.0;
+
+/// The GIF's regions, in pixels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct AnimLayout {
+    pub(crate) w: usize,
+    pub(crate) h: usize,
+    /// Top of the field, left is 0.
+    pub(crate) field_top: usize,
+    pub(crate) field_h: usize,
+    /// Top of the legend band.
+    pub(crate) legend_top: usize,
+    pub(crate) scale: f64,
+}
 
 struct Raster {
     w: usize,
     h: usize,
+    origin_y: f64,
     min: Vec2,
     max_y: f64,
     scale: f64,
     pixels: Vec<u8>,
 }
 
+/// The character drawn for `c`: ASCII as is, a few Latin letters and dashes folded.
+fn fold(c: char) -> char {
+    match c {
+        'ö' | 'ó' | 'ô' => 'o',
+        'é' | 'è' | 'ê' => 'e',
+        'ü' | 'ú' => 'u',
+        'ä' | 'á' | 'à' => 'a',
+        '—' | '–' | '−' => '-',
+        '×' => 'x',
+        '·' => '.',
+        c if c.is_ascii() && !c.is_ascii_control() => c,
+        _ => '?',
+    }
+}
+
+/// Width in pixels of `text` in the bitmap font.
+fn text_px(text: &str) -> usize {
+    GLYPH * text.chars().count()
+}
+
 impl Raster {
     fn to_px(&self, p: Vec2) -> (f64, f64) {
         (
             (p.x - self.min.x) * self.scale,
-            (self.max_y - p.y) * self.scale,
+            self.origin_y + (self.max_y - p.y) * self.scale,
         )
+    }
+
+    fn fill_rect(&mut self, x0: usize, y0: usize, w: usize, h: usize, colour: u8) {
+        for y in y0..(y0 + h).min(self.h) {
+            for x in x0..(x0 + w).min(self.w) {
+                self.pixels[y * self.w + x] = colour;
+            }
+        }
     }
 
     fn disc(&mut self, centre_px: (f64, f64), radius_px: f64, colour: u8) {
@@ -89,42 +150,136 @@ impl Raster {
     }
 
     fn ring(&mut self, centre_px: (f64, f64), radius_px: f64, colour: u8) {
-        let steps = (radius_px * 8.0).clamp(16.0, 2000.0) as usize;
+        let steps = (radius_px * 8.0).clamp(16.0, 4000.0) as usize;
         for i in 0..steps {
             let a = std::f64::consts::TAU * i as f64 / steps as f64;
             let p = (
                 centre_px.0 + radius_px * a.cos(),
                 centre_px.1 + radius_px * a.sin(),
             );
-            self.disc(p, 0.8, colour);
+            self.disc(p, 1.0, colour);
+        }
+    }
+
+    /// `text` with its top-left corner at `(x, y)`.
+    fn text(&mut self, x: usize, y: usize, text: &str, colour: u8) {
+        for (i, c) in text.chars().map(fold).enumerate() {
+            let glyph = font8x8::legacy::BASIC_LEGACY[c as usize & 0x7f];
+            for (row, bits) in glyph.iter().enumerate() {
+                for col in 0..8 {
+                    if bits & (1 << col) != 0 {
+                        self.fill_rect(
+                            x + i * GLYPH + col * TEXT_SCALE,
+                            y + row * TEXT_SCALE,
+                            TEXT_SCALE,
+                            TEXT_SCALE,
+                            colour,
+                        );
+                    }
+                }
+            }
         }
     }
 }
 
 impl Animation {
+    /// The counter's text for a frame.
+    pub(crate) fn counter(&self, step: u64) -> String {
+        format!("step {step} / {}", self.last_step)
+    }
+
+    pub(crate) fn layout(&self) -> AnimLayout {
+        let span = (self.max - self.min).max(Vec2::splat(1.0));
+        let w = usize::from(self.width_px.max(16 * GLYPH as u16));
+        let scale = w as f64 / span.x;
+        let field_h = ((span.y * scale).round() as usize).clamp(16, 4096);
+        let field_top = 2 * GLYPH + 12;
+        let legend_top = field_top + field_h + 8;
+        AnimLayout {
+            w,
+            h: legend_top + 2 * (GLYPH + 8) + 4,
+            field_top,
+            field_h,
+            legend_top,
+            scale,
+        }
+    }
+
+    /// The legend's entries: colour, label (the path only if there is one).
+    fn legend(&self) -> Vec<(u8, &'static str)> {
+        let mut v = vec![(SHEEP, "sheep"), (DOG, "dog")];
+        if self.goal.is_some() {
+            v.push((GOAL, "goal"));
+        }
+        if !self.obstacles.is_empty() {
+            v.push((OBSTACLE, "obstacle"));
+        }
+        if !self.path.is_empty() {
+            v.push((PATH, "planned path"));
+        }
+        v
+    }
+
     /// Encodes the animation as a looping GIF.
     pub fn encode(&self) -> Result<Vec<u8>, gif::EncodingError> {
+        let l = self.layout();
+        let (w, h) = (l.w, l.h);
         let span = (self.max - self.min).max(Vec2::splat(1.0));
-        let w = usize::from(self.width_px.max(16));
-        let scale = w as f64 / span.x;
-        let h = ((span.y * scale).round() as usize).clamp(16, usize::from(u16::MAX));
         let mut base = Raster {
             w,
             h,
+            origin_y: l.field_top as f64,
             min: self.min,
             max_y: self.min.y + span.y,
-            scale,
-            pixels: vec![BACKGROUND; w * h],
+            scale: l.scale,
+            pixels: vec![WHITE; w * h],
         };
+        base.fill_rect(0, l.field_top, w, l.field_h, BACKGROUND);
         for o in &self.obstacles {
-            base.disc(base.to_px(o.center), o.radius * scale, OBSTACLE);
+            base.disc(base.to_px(o.center), o.radius * l.scale, OBSTACLE);
         }
         if let Some(goal) = self.goal {
-            base.ring(base.to_px(goal.center), goal.radius * scale, GOAL);
+            base.ring(base.to_px(goal.center), goal.radius * l.scale, GOAL);
         }
         for p in &self.path {
-            base.disc(base.to_px(*p), 1.0, PATH);
+            base.disc(base.to_px(*p), 1.5, PATH);
         }
+        // The field's outline, the title, the legend and the scale bar.
+        base.fill_rect(0, l.field_top - 1, w, 1, INK);
+        base.fill_rect(0, l.field_top + l.field_h, w, 1, INK);
+        base.text(4, 4, &self.title, INK);
+        let mut x = 4;
+        let mut y = l.legend_top + 4;
+        for (colour, label) in self.legend() {
+            let item = GLYPH + 6 + text_px(label) + 18;
+            if x + item > w {
+                x = 4;
+                y += GLYPH + 8;
+            }
+            let c = ((x + GLYPH / 2) as f64, (y + GLYPH / 2) as f64);
+            match colour {
+                DOG => {
+                    base.disc(c, DOG_RADIUS_PX + 1.0, INK);
+                    base.disc(c, DOG_RADIUS_PX, DOG);
+                }
+                SHEEP => base.disc(c, SHEEP_RADIUS_PX + 1.0, SHEEP),
+                GOAL => base.ring(c, GLYPH as f64 / 2.0 - 1.0, GOAL),
+                _ => base.fill_rect(x + 2, y + 2, GLYPH - 4, GLYPH - 4, colour),
+            }
+            base.text(x + GLYPH + 6, y, label, INK);
+            x += item;
+        }
+        let bar = nice_step(span.x, 4);
+        let bar_px = (bar * l.scale).round() as usize;
+        let label = format!("{bar} units");
+        if x + bar_px + 6 + text_px(&label) > w {
+            x = 4;
+            y += GLYPH + 8;
+        }
+        base.fill_rect(x, y + GLYPH / 2, bar_px, 2, INK);
+        base.fill_rect(x, y + 3, 2, GLYPH - 6, INK);
+        base.fill_rect(x + bar_px.saturating_sub(2), y + 3, 2, GLYPH - 6, INK);
+        base.text(x + bar_px + 6, y, &label, INK);
         let mut out = Vec::new();
         {
             let mut encoder = gif::Encoder::new(&mut out, w as u16, h as u16, &PALETTE)?;
@@ -133,14 +288,23 @@ impl Animation {
                 pixels: base.pixels.clone(),
                 ..base
             };
+            let counter_y = 4 + GLYPH + 4;
             for frame in &self.frames {
                 raster.pixels.copy_from_slice(&base.pixels);
                 for s in &frame.sheep {
-                    raster.disc(raster.to_px(*s), 2.0, SHEEP);
+                    raster.disc(raster.to_px(*s), SHEEP_RADIUS_PX, SHEEP);
                 }
                 for d in &frame.dogs {
-                    raster.disc(raster.to_px(*d), 3.0, DOG);
+                    let c = raster.to_px(*d);
+                    raster.disc(c, DOG_RADIUS_PX + 1.0, INK);
+                    raster.disc(c, DOG_RADIUS_PX, DOG);
                 }
+                // Agents near the edge stay out of the bands above and below the field.
+                raster.pixels[..(l.field_top - 1) * w]
+                    .copy_from_slice(&base.pixels[..(l.field_top - 1) * w]);
+                let tail = (l.field_top + l.field_h + 1) * w;
+                raster.pixels[tail..].copy_from_slice(&base.pixels[tail..]);
+                raster.text(4, counter_y, &self.counter(frame.step), INK);
                 let gif_frame = gif::Frame {
                     width: w as u16,
                     height: h as u16,
@@ -159,35 +323,81 @@ impl Animation {
 mod tests {
     use super::*;
 
-    #[test]
-    fn encodes_a_decodable_looping_gif_with_every_frame() {
-        let anim = Animation {
+    fn anim() -> Animation {
+        Animation {
+            title: "UNSWDST1 — 13 large".into(),
+            last_step: 20,
             min: Vec2::ZERO,
             max: Vec2::splat(100.0),
-            width_px: 64,
+            width_px: 640,
             obstacles: vec![Circle::new(Vec2::splat(50.0), 10.0)],
             goal: Some(Circle::new(Vec2::ZERO, 10.0)),
             path: vec![Vec2::splat(20.0)],
             frames: (0..3)
                 .map(|i| AnimationFrame {
-                    sheep: vec![Vec2::splat(10.0 * f64::from(i))],
-                    dogs: vec![Vec2::new(90.0, f64::NAN)],
+                    step: 10 * i,
+                    sheep: vec![Vec2::splat(10.0 * i as f64 + 5.0)],
+                    dogs: vec![Vec2::new(90.0, 70.0), Vec2::new(90.0, f64::NAN)],
                 })
                 .collect(),
             delay_cs: 5,
-        };
-        let bytes = anim.encode().unwrap();
-        assert_eq!(&bytes[..6], b"GIF89a");
+        }
+    }
+
+    fn decode(bytes: &[u8]) -> (usize, usize, Vec<Vec<u8>>) {
         let mut decoder = gif::DecodeOptions::new();
         decoder.set_color_output(gif::ColorOutput::Indexed);
-        let mut d = decoder.read_info(bytes.as_slice()).unwrap();
-        let mut frames = 0;
-        let mut saw_sheep = false;
+        let mut d = decoder.read_info(bytes).unwrap();
+        let (w, h) = (usize::from(d.width()), usize::from(d.height()));
+        let mut frames = Vec::new();
         while let Some(f) = d.read_next_frame().unwrap() {
-            frames += 1;
-            saw_sheep |= f.buffer.contains(&SHEEP);
+            frames.push(f.buffer.to_vec());
         }
-        assert_eq!(frames, 3);
-        assert!(saw_sheep);
+        (w, h, frames)
+    }
+
+    #[test]
+    fn encodes_a_decodable_looping_gif_with_every_frame() {
+        let a = anim();
+        let bytes = a.encode().unwrap();
+        assert_eq!(&bytes[..6], b"GIF89a");
+        let (w, h, frames) = decode(&bytes);
+        let l = a.layout();
+        assert_eq!((w, h), (l.w, l.h));
+        assert_eq!(w, 640);
+        assert_eq!(frames.len(), 3);
+        assert!(frames.iter().all(|f| f.contains(&SHEEP)));
+        assert_eq!(a.encode().unwrap(), bytes, "deterministic");
+    }
+
+    #[test]
+    fn the_dog_is_a_disc_at_least_6_px_across_and_the_legend_sits_below_the_field() {
+        let a = anim();
+        let l = a.layout();
+        let (w, _, frames) = decode(&a.encode().unwrap());
+        let f = &frames[0];
+        // The dog at (90, 70): count its red pixels along the row through its centre.
+        let (cx, cy) = (
+            (90.0 * l.scale) as usize,
+            l.field_top + (30.0 * l.scale) as usize,
+        );
+        let across = (cx - 10..cx + 10).filter(|&x| f[cy * w + x] == DOG).count();
+        assert!(across >= 6, "{across}");
+        // The legend band holds every legend colour, the field's band none of the text.
+        let band = &f[l.legend_top * w..];
+        for c in [SHEEP, DOG, GOAL, OBSTACLE, PATH, INK] {
+            assert!(band.contains(&c), "legend colour {c}");
+        }
+    }
+
+    #[test]
+    fn the_step_counter_changes_from_frame_to_frame() {
+        let a = anim();
+        let l = a.layout();
+        let (w, _, frames) = decode(&a.encode().unwrap());
+        let header = |f: &Vec<u8>| f[GLYPH * w..l.field_top * w].to_vec();
+        assert_ne!(header(&frames[0]), header(&frames[1]));
+        assert!(header(&frames[0]).contains(&INK));
+        assert_eq!(a.counter(10), "step 10 / 20");
     }
 }
