@@ -116,11 +116,7 @@ impl InitialPlan {
             entry(Swatch::Dot, Palette::DOG, "start"),
             entry(Swatch::Dot, Palette::GOAL, "target"),
             entry(Swatch::Region, Palette::GOAL, "goal"),
-            entry(
-                Swatch::Dashed,
-                Palette::GUIDE,
-                "avoided circles (+ clearance)",
-            ),
+            entry(Swatch::Dashed, Palette::GUIDE, "avoided circles"),
             entry(Swatch::Fill, Palette::OBSTACLE, "obstacle"),
             entry(Swatch::Dot, Palette::SHEEP, "sheep"),
         ]);

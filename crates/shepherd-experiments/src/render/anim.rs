@@ -15,7 +15,7 @@ pub struct AnimationFrame {
 }
 
 /// An animated GIF of a run: a static field (obstacles, goal, optional path) and moving agents,
-/// under a title and a step counter, over a legend with a scale bar.
+/// under a title, a step counter and a scale bar, over a legend.
 ///
 /// Rasterised by hand into an 8-colour palette (text in an 8 × 8 bitmap font, doubled): the
 /// frames are discs on a plain background, which LZW compresses to a few kilobytes per frame.
@@ -248,8 +248,7 @@ impl Animation {
         base.fill_rect(0, l.field_top - 1, w, 1, INK);
         base.fill_rect(0, l.field_top + l.field_h, w, 1, INK);
         base.text(4, 4, &self.title, INK);
-        let mut x = 4;
-        let mut y = l.legend_top + 4;
+        let (mut x, mut y) = (4, l.legend_top + 4);
         for (colour, label) in self.legend() {
             let item = GLYPH + 6 + text_px(label) + 18;
             if x + item > w {
@@ -269,13 +268,17 @@ impl Animation {
             base.text(x + GLYPH + 6, y, label, INK);
             x += item;
         }
-        let bar = nice_step(span.x, 4);
-        let bar_px = (bar * l.scale).round() as usize;
-        let label = format!("{bar} units");
-        if x + bar_px + 6 + text_px(&label) > w {
-            x = 4;
-            y += GLYPH + 8;
-        }
+        // The scale bar at the right of the counter's line, clear of the longest counter.
+        let counter_end = 4 + text_px(&self.counter(self.last_step)) + GLYPH;
+        let (bar_px, label) = (4..=16)
+            .map(|target| {
+                let bar = nice_step(span.x, target);
+                ((bar * l.scale).round() as usize, format!("{bar} units"))
+            })
+            .find(|(px, label)| counter_end + px + 6 + text_px(label) + 4 <= w)
+            .unwrap_or((0, String::new()));
+        let x = w.saturating_sub(4 + bar_px + 6 + text_px(&label));
+        let y = 4 + GLYPH + 4;
         base.fill_rect(x, y + GLYPH / 2, bar_px, 2, INK);
         base.fill_rect(x, y + 3, 2, GLYPH - 6, INK);
         base.fill_rect(x + bar_px.saturating_sub(2), y + 3, 2, GLYPH - 6, INK);
@@ -398,6 +401,12 @@ mod tests {
         let header = |f: &Vec<u8>| f[GLYPH * w..l.field_top * w].to_vec();
         assert_ne!(header(&frames[0]), header(&frames[1]));
         assert!(header(&frames[0]).contains(&INK));
+        // The scale bar at the header's right end.
+        let right_end = (GLYPH..l.field_top - 1)
+            .flat_map(|y| (w - w / 4..w).map(move |x| (x, y)))
+            .filter(|&(x, y)| frames[0][y * w + x] == INK)
+            .count();
+        assert!(right_end > 50, "{right_end}");
         assert_eq!(a.counter(10), "step 10 / 20");
     }
 }

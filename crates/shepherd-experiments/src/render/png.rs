@@ -76,7 +76,7 @@ fn dark_pixels(p: &tiny_skia::Pixmap, r: Rect) -> usize {
 }
 
 fn text_is_drawn() -> bool {
-    fonts().len() > 0
+    !fonts().is_empty()
 }
 
 /// Checks a field plot: picture size, the legend's colours in the legend's box and nowhere

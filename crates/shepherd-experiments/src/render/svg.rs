@@ -162,12 +162,35 @@ impl SvgCanvas {
         let symbol_w = 1.6 * size;
         let (x0, x1) = (3.0 * pt, self.width - 3.0 * pt);
         let gap = 1.2 * size;
-        let col_w = self
+        let widths: Vec<f64> = self
             .legend
             .iter()
             .map(|(_, _, label)| symbol_w + 0.4 * size + text_width(label, size) + gap)
-            .fold(0.0, f64::max);
-        let cols = (((x1 - x0 + gap) / col_w.max(1.0)).floor() as usize).max(1);
+            .collect();
+        // As many columns as fit, each as wide as its widest entry (entries row by row).
+        let column_widths = |cols: usize| -> Vec<f64> {
+            (0..cols)
+                .map(|c| {
+                    widths
+                        .iter()
+                        .skip(c)
+                        .step_by(cols)
+                        .fold(0.0, |a: f64, &b| a.max(b))
+                })
+                .collect()
+        };
+        let cols = (1..=widths.len().max(1))
+            .rev()
+            .find(|&k| column_widths(k).iter().sum::<f64>() <= x1 - x0 + gap)
+            .unwrap_or(1);
+        let col_x: Vec<f64> = column_widths(cols)
+            .iter()
+            .scan(x0, |x, w| {
+                let here = *x;
+                *x += w;
+                Some(here)
+            })
+            .collect();
         let mut items = Vec::new();
         let row_box = |x: f64, y: f64, w: f64| {
             let symbol = Rect {
@@ -181,7 +204,7 @@ impl SvgCanvas {
         for i in 0..self.legend.len() {
             let (col, row) = (i % cols, i / cols);
             items.push(row_box(
-                x0 + col as f64 * col_w,
+                col_x[col],
                 legend_top + row as f64 * line,
                 symbol_w,
             ));
