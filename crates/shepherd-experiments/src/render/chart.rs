@@ -173,7 +173,7 @@ impl BarChart {
             w: x1 - x0,
             h: legend_h,
         };
-        let plot_top = y + legend_h + 0.6 * line;
+        let plot_top = y + legend_h + line;
         let plot_h = 0.55 * COLUMN_PT * U;
         let plot = Rect {
             x: left,
