@@ -32,8 +32,6 @@ pub mod streams {
     /// The authors' model's initial sheep velocities.
     pub const INIT: u64 = 4;
 }
-use streams::SHEEP as STREAM_SHEEP;
-use streams::{DOGS as STREAM_DOGS, INIT as STREAM_INIT, POLICY as STREAM_POLICY};
 
 /// How many dog-steps were spent in each mode during a run (summed over dogs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -198,7 +196,7 @@ impl Simulation {
         let m = dogs.len();
         let headings = match params.kind {
             ModelKind::Strombom => vec![Vec2::ZERO; n],
-            ModelKind::Authors => initial_velocities(&params, n, &mut stream(STREAM_INIT)),
+            ModelKind::Authors => initial_velocities(&params, n, &mut stream(streams::INIT)),
         };
         Ok(Self {
             params,
@@ -214,9 +212,9 @@ impl Simulation {
             steps: 0,
             modes: vec![DogMode::Idle; m],
             stopped: vec![false; m],
-            rng_sheep: stream(STREAM_SHEEP),
-            rng_dogs: stream(STREAM_DOGS),
-            rng_policy: stream(STREAM_POLICY),
+            rng_sheep: stream(streams::SHEEP),
+            rng_dogs: stream(streams::DOGS),
+            rng_policy: stream(streams::POLICY),
             diverged: None,
         })
     }

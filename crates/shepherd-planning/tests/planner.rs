@@ -23,24 +23,16 @@ fn same_seed_same_report() {
         ..PlannerConfig::default()
     };
     let (gcm, r) = STAGE2_SCENES[0];
-    let a = Stage2Scene {
+    let obstacles = obstacles_13();
+    let scene = Stage2Scene {
         gcm,
         goal: GOAL,
-        obstacles: &obstacles_13(),
+        obstacles: &obstacles,
         flock_radius: r,
         bounds: FIELD,
-    }
-    .plan(&cfg, 3)
-    .unwrap();
-    let b = Stage2Scene {
-        gcm,
-        goal: GOAL,
-        obstacles: &obstacles_13(),
-        flock_radius: r,
-        bounds: FIELD,
-    }
-    .plan(&cfg, 3)
-    .unwrap();
+    };
+    let a = scene.plan(&cfg, 3).unwrap();
+    let b = scene.plan(&cfg, 3).unwrap();
     assert_eq!(a.length.to_bits(), b.length.to_bits());
     assert_eq!(a.waypoints, b.waypoints);
     assert_eq!(a.samples.len(), 100);

@@ -125,15 +125,20 @@ fn check_field(name: &str, c: SvgCanvas, legend: &[&str], data: &[&str]) {
             "{name}: data colour {colour} in the field"
         );
     }
+    check_labels(&png, l.plot, l.legend, name);
+}
+
+/// Where the machine has fonts: text left of `plot` (the y tick labels) and in `legend`.
+fn check_labels(png: &tiny_skia::Pixmap, plot: Rect, legend: Rect, name: &str) {
     if text_is_drawn() {
         let left = Rect {
             x: 0.0,
-            y: l.plot.y,
-            w: l.plot.x,
-            h: l.plot.h,
+            y: plot.y,
+            w: plot.x,
+            h: plot.h,
         };
-        assert!(dark_pixels(&png, left) > 50, "{name}: y tick labels");
-        assert!(dark_pixels(&png, l.legend) > 50, "{name}: legend text");
+        assert!(dark_pixels(png, left) > 50, "{name}: y tick labels");
+        assert!(dark_pixels(png, legend) > 50, "{name}: legend text");
     }
 }
 
@@ -237,16 +242,7 @@ fn a_chart_renders_with_its_legend_above_the_bars() {
             "bars of series {si}"
         );
     }
-    if text_is_drawn() {
-        let left = Rect {
-            x: 0.0,
-            y: l.plot.y,
-            w: l.plot.x,
-            h: l.plot.h,
-        };
-        assert!(dark_pixels(&png, left) > 50, "y tick labels");
-        assert!(dark_pixels(&png, l.legend) > 50, "legend text");
-    }
+    check_labels(&png, l.plot, l.legend, "chart");
 }
 
 #[test]
