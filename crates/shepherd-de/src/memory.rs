@@ -14,7 +14,7 @@
 //!   generation with at least one success.
 //! - Weights: see [`Weights`] and [`xi_terms`].
 
-use rand::{Rng, RngCore};
+use rand::{Rng, RngExt};
 
 use crate::rng;
 use rand_distr::StandardNormal;
@@ -241,7 +241,7 @@ impl Memory {
 
     /// Draws (F, Cr) for one trial.
     #[inline]
-    pub(crate) fn sample<R: RngCore>(&self, rng: &mut R) -> (f64, f64) {
+    pub(crate) fn sample<R: Rng>(&self, rng: &mut R) -> (f64, f64) {
         if self.adaptive.is_none() {
             return (self.m_f[0], self.m_cr[0]);
         }

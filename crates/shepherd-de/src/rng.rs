@@ -1,11 +1,11 @@
 //! Cheap random draws used in the hot loop (all from the caller's seeded RNG).
 
-use rand::RngCore;
+use rand::Rng;
 
 /// A uniform index in `0..n` (`n ≥ 1`), unbiased: Lemire's multiply-shift with rejection, one
 /// 32-bit draw in almost every call.
 #[inline]
-pub(crate) fn index<R: RngCore + ?Sized>(rng: &mut R, n: usize) -> usize {
+pub(crate) fn index<R: Rng + ?Sized>(rng: &mut R, n: usize) -> usize {
     debug_assert!(n >= 1 && n <= u32::MAX as usize);
     let n = n as u32;
     let mut m = u64::from(rng.next_u32()) * u64::from(n);
@@ -20,7 +20,7 @@ pub(crate) fn index<R: RngCore + ?Sized>(rng: &mut R, n: usize) -> usize {
 
 /// A uniform index in `0..n` different from every index in `excluded` (by rejection).
 #[inline]
-pub(crate) fn distinct<R: RngCore + ?Sized>(rng: &mut R, n: usize, excluded: &[usize]) -> usize {
+pub(crate) fn distinct<R: Rng + ?Sized>(rng: &mut R, n: usize, excluded: &[usize]) -> usize {
     loop {
         let r = index(rng, n);
         if !excluded.contains(&r) {
@@ -35,7 +35,7 @@ pub(crate) const TWO_POW_32: f64 = 4_294_967_296.0;
 /// A standard Cauchy variate: the ratio of the coordinates of a point uniform in the unit disk
 /// (no `tan`; about 2.5 draws of 32 bits).
 #[inline]
-pub(crate) fn standard_cauchy<R: RngCore + ?Sized>(rng: &mut R) -> f64 {
+pub(crate) fn standard_cauchy<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     loop {
         let w = rng.next_u64();
         // Centred 32-bit halves: odd integers in (−2³², 2³²), never 0, symmetric.

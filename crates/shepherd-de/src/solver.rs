@@ -6,7 +6,7 @@
 //! the RNG is used only in (2) and (4), parallel evaluation is bit-identical to serial evaluation.
 //! All buffers are allocated once per run.
 
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::{ConfigErrorKind, SolveError};

@@ -10,7 +10,7 @@
 //! - A mutated component outside `[lo, hi]` is clamped to the violated bound (the paper's rule),
 //!   so every trial lies within the bounds.
 
-use rand::RngCore;
+use rand::Rng;
 
 use crate::rng::{distinct, index, TWO_POW_32};
 
@@ -103,7 +103,7 @@ pub(crate) struct Parents<'a> {
 
 /// Builds the trial of target `z` into `trial`.
 #[inline]
-pub(crate) fn make_trial<R: RngCore>(
+pub(crate) fn make_trial<R: Rng>(
     strategy: Strategy,
     parents: &Parents<'_>,
     z: usize,

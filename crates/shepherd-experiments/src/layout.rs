@@ -39,7 +39,7 @@
 //! rules allow, until the layout (centres rounded to 0.5 so the files stay readable) obeys
 //! every rule; after 400 sweeps it starts again from new draws.
 
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use shepherd_flock::{Circle, ModelParams, Vec2};
 use shepherd_geom::{closest_point_on_segment, point_segment_distance};

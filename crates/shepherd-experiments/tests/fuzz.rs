@@ -17,7 +17,7 @@
 //! `SHEPHERD_FUZZ_VERBOSE=1` prints every rejection allowed to name no field. A failure prints
 //! each finding's case number, the file it was made from and a line-minimised input.
 
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use shepherd_experiments::{
     run_with_seed, scenario_svg, trajectory_csv, trajectory_svg, PolicyKind, Scenario,

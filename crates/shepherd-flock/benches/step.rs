@@ -6,8 +6,9 @@
 //!
 //! `cargo bench -p shepherd-flock --bench step -- --warm-up-time 1 --measurement-time 3`
 
-use criterion::{black_box, criterion_main, BatchSize, BenchmarkId, Criterion};
+use criterion::{criterion_main, BatchSize, BenchmarkId, Criterion};
 use shepherd_flock::UnswdstPolicy;
+use std::hint::black_box;
 
 mod common;
 use common::simulation;

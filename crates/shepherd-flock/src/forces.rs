@@ -3,7 +3,7 @@
 use crate::obstacles::obstacle_repulsion;
 use crate::params::ModelParams;
 use crate::vecmath::{unit, unit_at};
-use rand::Rng;
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;

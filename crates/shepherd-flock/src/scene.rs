@@ -4,7 +4,7 @@
 use crate::error::{SetupError, SetupErrorKind, SpawnError, SpawnErrorKind};
 use crate::params::ModelParams;
 use crate::record::{agent_records, AgentRecord};
-use rand::Rng;
+use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;

@@ -1,6 +1,6 @@
 //! Small vector helpers shared by the force terms.
 
-use rand::Rng;
+use rand::{Rng, RngExt};
 use shepherd_geom::math::Vec2;
 use std::f64::consts::TAU;
 

@@ -1,7 +1,7 @@
 //! Hand-checked behaviour of the simulation step: sheep forces, grazing, the dog's step and the
 //! stop rule, obstacles, RNG streams and degenerate states.
 
-use rand::Rng;
+use rand::RngExt;
 use shepherd_flock::{
     ChaCha8Rng, Circle, DogCommand, DogMode, Field, Goal, HerdingPolicy, ModelParams, Setup,
     Simulation, SuccessCriterion, Trajectory, UnswdstPolicy, Vec2, WorldView,

@@ -7,7 +7,7 @@
 //! lowered where rounding left an end infeasible, the start was infeasible in 2 161 (24 %) and
 //! the goal in 33; after, in 0 and 0.
 
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use shepherd_flock::{
     gcm, ChaCha8Rng, Circle, Field, Goal, ModelParams, SuccessCriterion, Vec2, WorldView,
 };

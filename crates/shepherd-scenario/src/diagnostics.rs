@@ -162,7 +162,7 @@ fn header_of(line: &str) -> Option<String> {
 
 /// The dotted path serde_path_to_error recorded (`obstacles[2].radius`), without the private
 /// keys through which `toml::Spanned` reads its value.
-fn dotted(path: &serde_path_to_error::Path) -> String {
+pub(crate) fn dotted(path: &serde_path_to_error::Path) -> String {
     use serde_path_to_error::Segment;
     let mut out = String::new();
     for seg in path.iter() {
@@ -193,10 +193,10 @@ fn dotted(path: &serde_path_to_error::Path) -> String {
 pub(crate) fn syntax_error(
     text: &str,
     origin: &str,
-    e: &serde_path_to_error::Error<toml::de::Error>,
+    path: &str,
+    e: &toml::de::Error,
 ) -> ScenarioError {
-    let path = dotted(e.path());
-    let e = e.inner();
+    let path = path.to_string();
     let span = e.span();
     let raw = e.message().trim();
     let first = raw.lines().next().unwrap_or(raw).trim();

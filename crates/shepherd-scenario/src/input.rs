@@ -1,7 +1,7 @@
 //! Reading a scenario: the file (size, UTF-8), the serde mirrors of the format (`File*`, every
 //! key checked, each value's span kept), and their conversion to a [`Scenario`].
 
-use crate::diagnostics::{line_of, lookup_span, syntax_error, Spans};
+use crate::diagnostics::{dotted, line_of, lookup_span, syntax_error, Spans};
 use crate::schema::{
     FieldKind, FieldSpec, FlockSpec, GoalRadiusRule, GoalSpec, PolicyKind, Scenario,
     MAX_FILE_BYTES, MAX_OBSTACLES,
@@ -88,8 +88,10 @@ impl Scenario {
     fn parse(text: &str, origin: &str) -> Result<Self, ScenarioError> {
         // Through serde_path_to_error: a value that does not match the format is named by its
         // dotted path; toml's span of the error gives the line.
-        let file: FileScenario = serde_path_to_error::deserialize(toml::Deserializer::new(text))
-            .map_err(|e| syntax_error(text, origin, &e))?;
+        // toml 1 parses the document first (a grammar error has no path), then deserialises.
+        let de = toml::Deserializer::parse(text).map_err(|e| syntax_error(text, origin, "", &e))?;
+        let file: FileScenario = serde_path_to_error::deserialize(de)
+            .map_err(|e| syntax_error(text, origin, &dotted(e.path()), e.inner()))?;
         let (scenario, spans) = file.into_scenario(text, origin)?;
         if let Err(issue) = scenario.validate() {
             let span = lookup_span(&spans, &issue.field);

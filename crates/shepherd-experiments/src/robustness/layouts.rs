@@ -48,7 +48,7 @@
 
 use crate::layout::{box_distance, FIELD, GOAL_RADIUS, ORIGIN, SPAWN_MAX, SPAWN_MIN};
 use crate::run_seed;
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use shepherd_flock::{Circle, Vec2};

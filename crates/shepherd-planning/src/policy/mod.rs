@@ -12,7 +12,7 @@ use crate::bounds::FieldBounds;
 use crate::error::{PolicyError, PolicyErrorKind};
 use crate::navigate::{route_step, routed_collecting_point, NavigationStats, Navigator, RouteStep};
 use crate::planner::{PlanReport, PlannerConfig, Stage1Scene, Stage2Scene};
-use rand::Rng;
+use rand::RngExt;
 use shepherd_de::{feasibility_cmp, Evaluation};
 use shepherd_flock::{
     flock_spread, unswdst_collect_target, ChaCha8Rng, DogCommand, DogMode, Field, HerdingPolicy,

@@ -3,7 +3,7 @@
 //! the goal `(0, 0)`).
 #![allow(dead_code, unreachable_pub)]
 
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
