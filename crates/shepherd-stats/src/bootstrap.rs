@@ -97,7 +97,13 @@ mod tests {
         // np.quantile): bootstrap_mean_ci(DATA, resamples, confidence, seed).
         let cases = [
             (1000, 0.95, 1, 0x4026_af99_9999_999a, 0x4030_7866_6666_6666),
-            (200, 0.90, 2024, 0x4027_8f33_3333_3333, 0x402f_d0cc_cccc_cccc),
+            (
+                200,
+                0.90,
+                2024,
+                0x4027_8f33_3333_3333,
+                0x402f_d0cc_cccc_cccc,
+            ),
         ];
         for (b, c, seed, lo, hi) in cases {
             let ci = bootstrap_mean_ci_with(&DATA, b, c, seed).unwrap();

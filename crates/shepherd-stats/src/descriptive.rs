@@ -137,7 +137,12 @@ mod tests {
                 [1.75, 3.5, 5.25],
             ),
             (&[2.5], 2.5, None, [2.5, 2.5, 2.5]),
-            (&[10.0, 20.0], 15.0, Some(7.0710678118654755), [12.5, 15.0, 17.5]),
+            (
+                &[10.0, 20.0],
+                15.0,
+                Some(7.0710678118654755),
+                [12.5, 15.0, 17.5],
+            ),
             (
                 &[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1],
                 0.6,
@@ -160,7 +165,10 @@ mod tests {
                 (None, None) => {}
                 other => panic!("{data:?}: std {other:?}"),
             }
-            assert!(close(d.q1, q1) && close(d.median, median) && close(d.q3, q3), "{d:?}");
+            assert!(
+                close(d.q1, q1) && close(d.median, median) && close(d.q3, q3),
+                "{d:?}"
+            );
             assert!(close(d.iqr(), q3 - q1));
         }
         // numpy 2.4.6: np.quantile([3, 1, 4, 1, 5, 9, 2, 6], p) for p = 0, 0.1, 0.33, 0.9, 1
@@ -195,7 +203,10 @@ mod tests {
 
     #[test]
     fn rejects_empty_non_finite_and_bad_probabilities() {
-        assert_eq!(describe(&[]).unwrap_err().to_string(), "the sample is empty");
+        assert_eq!(
+            describe(&[]).unwrap_err().to_string(),
+            "the sample is empty"
+        );
         assert!(describe(&[1.0, f64::INFINITY]).is_err());
         assert!(quantile(&[1.0], -0.1).is_err());
         assert!(quantile(&[1.0], 1.1).is_err());

@@ -6,14 +6,22 @@
 
 mod bootstrap;
 mod descriptive;
+mod effect_size;
 mod error;
+mod exact_u;
+mod holm;
 mod interval;
+mod mann_whitney;
 mod normal;
+mod rank;
 mod rng;
 mod wilson;
 
 pub use bootstrap::{bootstrap_mean_ci, bootstrap_mean_ci_with, DEFAULT_RESAMPLES};
 pub use descriptive::{describe, quantile, Descriptives};
+pub use effect_size::{a12, Magnitude, A12};
 pub use error::StatsError;
+pub use holm::holm;
 pub use interval::Interval;
+pub use mann_whitney::{mann_whitney_u, MannWhitney, UMethod};
 pub use wilson::{wilson, wilson_95};

@@ -63,7 +63,10 @@ mod tests {
         for (z, want) in cases {
             let got = sf(z);
             let tol = 1e-15 * (1.0 + z * z);
-            assert!((got - want).abs() <= tol * want, "sf({z}) = {got}, want {want}");
+            assert!(
+                (got - want).abs() <= tol * want,
+                "sf({z}) = {got}, want {want}"
+            );
         }
         assert_eq!(sf(f64::INFINITY), 0.0);
         assert_eq!(sf(f64::NEG_INFINITY), 1.0);
@@ -83,7 +86,10 @@ mod tests {
             (0.999999999, 6.10941020938345),
         ] {
             let got = two_sided_z(c);
-            assert!((got - want).abs() <= 4e-16 * want, "z({c}) = {got}, want {want}");
+            assert!(
+                (got - want).abs() <= 4e-16 * want,
+                "z({c}) = {got}, want {want}"
+            );
         }
     }
 }

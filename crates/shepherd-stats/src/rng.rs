@@ -79,8 +79,16 @@ mod tests {
         assert_eq!(&got[31..34], &STREAM_42_31_33);
     }
 
-    const STREAM_42: [u64; 3] = [0x3115_9ef9_87c9_1afc, 0x1755_9844_b416_9001, 0xf7d0_afbf_9ad9_a69f];
-    const STREAM_42_31_33: [u64; 3] = [0xea89_20dc_beef_b700, 0x94ad_96ac_7e5f_1558, 0x1560_1912_2d4b_b141];
+    const STREAM_42: [u64; 3] = [
+        0x3115_9ef9_87c9_1afc,
+        0x1755_9844_b416_9001,
+        0xf7d0_afbf_9ad9_a69f,
+    ];
+    const STREAM_42_31_33: [u64; 3] = [
+        0xea89_20dc_beef_b700,
+        0x94ad_96ac_7e5f_1558,
+        0x1560_1912_2d4b_b141,
+    ];
 
     #[test]
     fn below_stays_in_range_and_rejects_the_biased_draws() {

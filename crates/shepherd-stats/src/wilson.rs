@@ -88,7 +88,10 @@ mod tests {
         ];
         for (k, n, c, lo, hi) in cases {
             let ci = wilson(k, n, c).unwrap();
-            assert!(close(ci.lower, lo) && close(ci.upper, hi), "{k}/{n} at {c}: {ci:?}");
+            assert!(
+                close(ci.lower, lo) && close(ci.upper, hi),
+                "{k}/{n} at {c}: {ci:?}"
+            );
         }
     }
 
