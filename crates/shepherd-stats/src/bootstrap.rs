@@ -137,7 +137,7 @@ mod tests {
         let ci = bootstrap_mean_ci_with(&[4.0], 5, 0.95, 9).unwrap();
         assert_eq!((ci.lower, ci.upper), (4.0, 4.0));
         let ci = bootstrap_mean_ci_with(&DATA, 1, 0.95, 9).unwrap();
-        assert_eq!(ci.lower, ci.upper);
+        assert_eq!(ci.lower.to_bits(), ci.upper.to_bits());
     }
 
     proptest! {

@@ -122,6 +122,9 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    /// The data, its mean, std and quartiles.
+    type Case<'a> = (&'a [f64], f64, Option<f64>, [f64; 3]);
+
     fn close(got: f64, want: f64) -> bool {
         (got - want).abs() <= 1e-12 * want.abs().max(1.0)
     }
@@ -129,7 +132,7 @@ mod tests {
     #[test]
     fn matches_numpy() {
         // numpy 2.4.6: a.mean(), a.std(ddof=1), np.quantile(a, [0.25, 0.5, 0.75])
-        let cases: [(&[f64], f64, Option<f64>, [f64; 3]); 5] = [
+        let cases: [Case; 5] = [
             (
                 &[3.0, 1.0, 4.0, 1.0, 5.0, 9.0, 2.0, 6.0],
                 3.875,

@@ -156,7 +156,7 @@ mod tests {
                 })
                 .collect();
             let e = a12(&x, &y).unwrap();
-            assert_eq!(e.value, f64::from(wins) / 100.0);
+            assert_eq!(e.value.to_bits(), (f64::from(wins) / 100.0).to_bits());
             e.magnitude
         };
         let want = [
@@ -202,7 +202,7 @@ mod tests {
             prop_assert_eq!(a.magnitude, b.magnitude);
             prop_assert!((0.0..=1.0).contains(&a.value));
             let gt = x.iter().flat_map(|p| y.iter().map(move |q| p > q)).filter(|&t| t).count();
-            let eq = x.iter().flat_map(|p| y.iter().map(move |q| p == q)).filter(|&t| t).count();
+            let eq = x.iter().flat_map(|p| y.iter().map(move |q| p.total_cmp(q).is_eq())).filter(|&t| t).count();
             let want = (gt as f64 + 0.5 * eq as f64) / (x.len() * y.len()) as f64;
             prop_assert!((a.value - want).abs() < 1e-15);
         }

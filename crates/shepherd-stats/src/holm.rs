@@ -94,7 +94,7 @@ mod tests {
             }
             // The smallest p-value is multiplied by m (capped at 1).
             if let Some(i) = (0..raw.len()).min_by(|&a, &b| raw[a].total_cmp(&raw[b])) {
-                prop_assert_eq!(adj[i], (raw.len() as f64 * raw[i]).min(1.0));
+                prop_assert_eq!(adj[i].to_bits(), (raw.len() as f64 * raw[i]).min(1.0).to_bits());
             }
         }
     }

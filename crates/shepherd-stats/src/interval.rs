@@ -40,6 +40,6 @@ mod tests {
         };
         assert!(i.contains(1.0) && i.contains(3.5) && i.contains(2.0));
         assert!(!i.contains(0.999) && !i.contains(3.501) && !i.contains(f64::NAN));
-        assert_eq!(i.width(), 2.5);
+        assert_eq!(i.width().to_bits(), 2.5f64.to_bits());
     }
 }

@@ -99,6 +99,9 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    /// x, y, U, p and the method.
+    type Case<'a> = (&'a [f64], &'a [f64], f64, f64, UMethod);
+
     fn range(from: u32, to: u32) -> Vec<f64> {
         (from..to).map(f64::from).collect()
     }
@@ -109,7 +112,7 @@ mod tests {
         // (reference/scipy_ref.py); 'asymptotic' gives the second p-value where it differs.
         let y_3x20 = range(1, 21);
         let y_8x30 = range(0, 30);
-        let cases: [(&[f64], &[f64], f64, f64, UMethod); 11] = [
+        let cases: [Case; 11] = [
             // -> 17.0, 0.1111111111111111 (asymptotic 0.11134688653314041)
             (
                 &[19.0, 22.0, 16.0, 29.0, 24.0],
@@ -214,7 +217,7 @@ mod tests {
             let y: Vec<f64> = y.iter().map(|&v| f64::from(v)).collect();
             let a = mann_whitney_u(&x, &y).unwrap();
             let b = mann_whitney_u(&y, &x).unwrap();
-            prop_assert_eq!(a.u + b.u, (x.len() * y.len()) as f64);
+            prop_assert_eq!((a.u + b.u).to_bits(), ((x.len() * y.len()) as f64).to_bits());
             prop_assert_eq!(a.p_value.to_bits(), b.p_value.to_bits());
             prop_assert_eq!(a.method, b.method);
             prop_assert!((0.0..=1.0).contains(&a.p_value));

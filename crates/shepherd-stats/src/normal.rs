@@ -36,7 +36,7 @@ pub(crate) fn two_sided_z(confidence: f64) -> f64 {
             (1.0 - confidence - libm::erfc(x)) / (2.0 * pdf(z))
         };
         let next = z - d / (1.0 + z * d / 2.0);
-        if next == z {
+        if next.to_bits() == z.to_bits() {
             break;
         }
         z = next;
@@ -68,8 +68,8 @@ mod tests {
                 "sf({z}) = {got}, want {want}"
             );
         }
-        assert_eq!(sf(f64::INFINITY), 0.0);
-        assert_eq!(sf(f64::NEG_INFINITY), 1.0);
+        assert_eq!(sf(f64::INFINITY).to_bits(), 0.0f64.to_bits());
+        assert_eq!(sf(f64::NEG_INFINITY).to_bits(), 1.0f64.to_bits());
     }
 
     #[test]

@@ -14,6 +14,10 @@ pub(crate) struct RankSum {
 
 /// Ranks `x` and `y` together, equal values sharing their mean rank (scipy's `rankdata(...,
 /// 'average')`); both must be non-empty and finite (`==` groups the ties, so −0 equals +0).
+#[expect(
+    clippy::float_cmp,
+    reason = "ties are exactly equal values, as in scipy's rankdata"
+)]
 pub(crate) fn rank_sum(x: &[f64], y: &[f64]) -> RankSum {
     let mut pooled: Vec<(f64, bool)> = x
         .iter()
@@ -60,7 +64,7 @@ mod tests {
         let r = rank_sum(&[1.0, 2.0, 5.0], &[2.0, 3.0]);
         assert_eq!(r.u1_twice, 5);
         assert!(r.ties);
-        assert_eq!(r.tie_term, 6.0);
+        assert_eq!(r.tie_term.to_bits(), 6.0f64.to_bits());
         let r = rank_sum(&[1.0, 4.0], &[2.0, 3.0]);
         assert_eq!((r.u1_twice, r.ties, r.tie_term), (4, false, 0.0));
         // Three equal values: t³ − t = 24; −0 and +0 are equal.
@@ -77,7 +81,7 @@ mod tests {
                 (x.iter().map(|&v| f64::from(v)).collect(), y.iter().map(|&v| f64::from(v)).collect());
             let r = rank_sum(&x, &y);
             let gt = x.iter().flat_map(|a| y.iter().map(move |b| a > b)).filter(|&b| b).count();
-            let eq = x.iter().flat_map(|a| y.iter().map(move |b| a == b)).filter(|&b| b).count();
+            let eq = x.iter().flat_map(|a| y.iter().map(move |b| a.total_cmp(b).is_eq())).filter(|&b| b).count();
             prop_assert_eq!(r.u1_twice, (2 * gt + eq) as u128);
             let mut pooled: Vec<f64> = x.iter().chain(&y).copied().collect();
             pooled.sort_by(f64::total_cmp);

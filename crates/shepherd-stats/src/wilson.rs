@@ -97,8 +97,8 @@ mod tests {
 
     #[test]
     fn the_ends_are_exact() {
-        assert_eq!(wilson_95(0, 7).unwrap().lower, 0.0);
-        assert_eq!(wilson_95(7, 7).unwrap().upper, 1.0);
+        assert_eq!(wilson_95(0, 7).unwrap().lower.to_bits(), 0.0f64.to_bits());
+        assert_eq!(wilson_95(7, 7).unwrap().upper.to_bits(), 1.0f64.to_bits());
     }
 
     #[test]
