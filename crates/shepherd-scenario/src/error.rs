@@ -93,6 +93,12 @@ impl ScenarioError {
         self
     }
 
+    /// The same error without its line (it was the line of a text the user never saw).
+    pub(crate) fn without_line(mut self) -> Self {
+        self.0.line = None;
+        self
+    }
+
     /// The file (or origin name) the scenario came from.
     pub fn origin(&self) -> &str {
         &self.0.origin

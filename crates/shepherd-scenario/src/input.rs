@@ -85,6 +85,25 @@ impl Scenario {
         Self::parse(text, origin).map_err(ScenarioError::clipped)
     }
 
+    /// Parses and validates a scenario given as a TOML table: a file's table with some keys
+    /// changed (the sweep engine's axes). `origin` names it in errors, which carry no line:
+    /// the table has no source text (the caller locates the change it made).
+    ///
+    /// # Errors
+    /// As [`Scenario::from_toml_str`], without the line.
+    pub fn from_toml_table(table: &toml::Table, origin: &str) -> Result<Self, ScenarioError> {
+        let text = toml::to_string(table).map_err(|e| {
+            ScenarioError::syntax(
+                origin,
+                None,
+                "",
+                format!("cannot be written as TOML: {e}"),
+                "give every key a TOML value",
+            )
+        })?;
+        Self::from_toml_str(&text, origin).map_err(ScenarioError::without_line)
+    }
+
     fn parse(text: &str, origin: &str) -> Result<Self, ScenarioError> {
         // Through serde_path_to_error: a value that does not match the format is named by its
         // dotted path; toml's span of the error gives the line.

@@ -409,3 +409,28 @@ fn format_errors_are_named_by_their_path() {
     assert_eq!(e.field(), "goal.center", "{e}");
     assert!(e.message().contains("missing key"), "{e}");
 }
+
+#[test]
+fn a_table_with_a_key_changed_parses_and_its_errors_have_no_line() {
+    let text = builtin::BUILTIN_CONFIGS[0].1;
+    let mut table: toml::Table = text.parse().unwrap();
+    let back = Scenario::from_toml_table(&table, "configs/table1.toml").unwrap();
+    assert_eq!(
+        back,
+        Scenario::from_toml_str(text, "configs/table1.toml").unwrap()
+    );
+    let flock = table.get_mut("flock").unwrap().as_table_mut().unwrap();
+    flock.insert("n".into(), toml::Value::Integer(7));
+    let s = Scenario::from_toml_table(&table, "configs/table1.toml").unwrap();
+    assert_eq!(s.flock.n, 7);
+    table["flock"]
+        .as_table_mut()
+        .unwrap()
+        .insert("n".into(), toml::Value::Integer(0));
+    let e = Scenario::from_toml_table(&table, "base.toml").unwrap_err();
+    assert_eq!((e.line(), e.field()), (None, "flock.n"));
+    assert_eq!(
+        e.to_string(),
+        "base.toml: flock.n: must be at least 1, got 0 (set n = 1 or more)"
+    );
+}
