@@ -25,6 +25,7 @@ impl Command {
             Command::Plan { .. } => "plan",
             Command::Reproduce { .. } => "reproduce",
             Command::Robustness { .. } => "robustness",
+            Command::Sweep(_) => "sweep",
             Command::Completions { .. } => "completions",
         }
     }
@@ -47,7 +48,7 @@ impl Command {
             | Command::Plan { json, .. }
             | Command::Reproduce { json, .. }
             | Command::Robustness { json, .. } => *json,
-            Command::Completions { .. } => false,
+            Command::Sweep(_) | Command::Completions { .. } => false,
         }
     }
 }

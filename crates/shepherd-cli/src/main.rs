@@ -32,6 +32,7 @@ use std::time::Instant;
 mod completions;
 mod global;
 mod json;
+mod sweep;
 
 #[derive(Parser)]
 #[command(
@@ -148,6 +149,9 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run a parameter sweep over a scenario's keys (or one shard of it, e.g. in a Slurm job
+    /// array), `merge` the shards into runs.csv, or print an sbatch script with `--slurm`.
+    Sweep(sweep::SweepArgs),
     /// Print a shell completion script on stdout (e.g. `shepherd completions bash >
     /// ~/.local/share/bash-completion/completions/shepherd`).
     Completions {
@@ -366,6 +370,7 @@ fn run_command(command: Command) -> Result<()> {
             spec.base_seed = seed;
             cmd_robustness(&spec, &out)
         }
+        Command::Sweep(args) => sweep::cmd_sweep(args),
         Command::Completions { shell } => completions::print(shell),
     }
 }
