@@ -112,6 +112,7 @@ pub fn slurm_script(
         ),
         "# Task k runs shard k+1 of N (from SLURM_ARRAY_TASK_ID/COUNT/MIN) into".to_string(),
         format!("# {out_text}/shard-(k+1)-of-{n}.csv; a requeued or re-submitted task resumes its shard."),
+        format!("# Create the output directory before sbatch (Slurm does not): mkdir -p {out_q}"),
         "# When every task has finished, merge the shards into runs.csv:".to_string(),
         format!("#   {exe} sweep merge {out_q}"),
         "set -euo pipefail".to_string(),

@@ -356,3 +356,22 @@ fn another_sweeps_output_is_refused() {
         .unwrap();
     assert!(merge(&dir, true).unwrap_err().is_mismatch());
 }
+
+#[test]
+fn the_example_sweep_file_validates() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/sweeps/example.toml");
+    let s = Sweep::load(&path).unwrap();
+    assert_eq!(
+        s.axes(),
+        [
+            "policy",
+            "model.sheep_dog_range",
+            "flock.n",
+            "goal.max_steps"
+        ]
+    );
+    assert_eq!(
+        (s.cells().len(), s.job_count(), s.comparison()),
+        (12, 60, Some("policy"))
+    );
+}
