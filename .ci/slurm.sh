@@ -36,6 +36,7 @@ fi
 command -v sbatch >/dev/null 2>&1 || die "sbatch is still missing after installing slurm-wlm"
 
 # 2. The cluster: munged, slurmctld, slurmd, all children of this script.
+# In /tmp, not $TMPDIR: the munge socket path must stay within 107 bytes.
 TMP=$(mktemp -d /tmp/shepherd-slurm.XXXXXX)
 PIDS=()
 # Nothing of a surrounding Slurm (a CI runner inside a job) may leak into this one.
@@ -59,7 +60,8 @@ cleanup() {
   done
   if [ "$rc" -ne 0 ]; then
     # In the foreground (-D, --foreground) the daemons log to stderr too, start-up errors included.
-    for f in "$TMP"/munged.err "$TMP"/slurmctld.err "$TMP"/slurmd.err "$TMP"/array/slurm-*.out; do
+    for f in "$TMP"/munged.err "$TMP"/slurmctld.err "$TMP"/slurmd.err "$TMP"/sweep.sbatch \
+      "$TMP"/array/slurm-*.out; do
       [ -s "$f" ] || continue
       echo "----- $f (last 40 lines)" >&2
       tail -n 40 "$f" >&2
