@@ -75,6 +75,8 @@ cleanup() {
   exit "$rc"
 }
 trap cleanup EXIT
+trap "exit 130" INT
+trap "exit 143" TERM
 
 if [ ! -s /etc/munge/munge.key ]; then
   say "creating /etc/munge/munge.key"
@@ -153,11 +155,13 @@ done
   || die "node $HOST not idle 60 s after starting slurmctld and slurmd (state: '${state:-no answer}'; logs below)"
 say "node $HOST idle ($CPUS CPUs, $MEM_MB MB) $(since "$t") s after starting the daemons"
 
-# 3. The binary: the one `cargo test --workspace` built, unless a source is newer.
+# 3. The binary: the one `cargo test --workspace` built, unless one of its sources (the crates,
+# the built-in scenarios of configs/) is newer.
 BIN=${CARGO_TARGET_DIR:-$ROOT/target}/debug/shepherd
-if [ ! -x "$BIN" ] || [ -n "$(find Cargo.toml Cargo.lock crates src -newer "$BIN" -print -quit)" ]; then
+if [ ! -x "$BIN" ] || [ -n "$(find Cargo.toml Cargo.lock crates configs -path configs/sweeps -prune \
+  -o -newer "$BIN" -print -quit)" ]; then
   t=$(date +%s.%N)
-  say "building $BIN"
+  say "cargo build -p shepherd-herding-cli (a source is newer than $BIN)"
   cargo build -q -p shepherd-herding-cli
   say "built in $(since "$t") s"
 fi
