@@ -6,7 +6,8 @@
 # socket, free ports, state, spool, pid and log files all in that folder), submits the script
 # printed by `shepherd sweep configs/sweeps/ci-slurm.toml --slurm --array-tasks 4 ...` as it is
 # with `sbatch --wait`, merges the four shards and compares runs.csv byte for byte with the same
-# sweep run in one process. The daemons are stopped by their pids and the folder removed on exit,
+# sweep run in one process; then cuts one shard mid-way, removes another, re-submits the same
+# script (its tasks resume) and compares again. The daemons are stopped by their pids and the folder removed on exit,
 # whether the test passed or not. Needs root (apt-get, munged, SlurmUser=root).
 #
 # Run alone: bash .ci/slurm.sh   (SHEPHERD_SLURM_KEEP=1 keeps the temporary folder)
@@ -171,21 +172,24 @@ fi
 "$BIN" sweep "$SWEEP" --check
 "$BIN" sweep "$SWEEP" --slurm --out "$TMP/array" --array-tasks "$TASKS" --cpus-per-task 1 \
   --partition ci --time 00:05:00 --mem 256M >"$TMP/sweep.sbatch"
-t=$(date +%s.%N)
-rc=0
+# Submits the printed script with sbatch --wait, then checks that every task's shard is complete.
+submit() {
+  local t rc=0 i shard outs
+  t=$(date +%s.%N)
+  JOB=$(cd "$TMP" && timeout 300 sbatch --wait --parsable "$TMP/sweep.sbatch") || rc=$?
+  [ "$rc" -ne 124 ] || die "the array job did not finish within 300 s"
+  [ "$rc" -eq 0 ] || die "the array job ${JOB:-?} failed (sbatch --wait exit code $rc; task outputs below)"
+  say "array job $JOB: $TASKS tasks done in $(since "$t") s"
+  for i in $(seq "$TASKS"); do
+    shard=$TMP/array/shard-$i-of-$TASKS.csv
+    [ -f "$shard" ] || die "no $shard: task $((i - 1)) of job $JOB wrote no shard"
+    [ "$(tail -n 1 "$shard")" = "# complete" ] || die "$shard is not marked complete after job $JOB"
+  done
+  outs=$(find "$TMP/array" -name "slurm-${JOB}_*.out" | wc -l)
+  [ "$outs" -eq "$TASKS" ] || die "$outs task outputs slurm-${JOB}_*.out of job $JOB, expected $TASKS"
+}
 JOB=""
-JOB=$(cd "$TMP" && timeout 300 sbatch --wait --parsable "$TMP/sweep.sbatch") || rc=$?
-[ "$rc" -ne 124 ] || die "the array job did not finish within 300 s"
-[ "$rc" -eq 0 ] || die "the array job ${JOB:-?} failed (sbatch --wait exit code $rc; task outputs below)"
-say "array job $JOB: $TASKS tasks done in $(since "$t") s"
-
-for i in $(seq "$TASKS"); do
-  shard=$TMP/array/shard-$i-of-$TASKS.csv
-  [ -f "$shard" ] || die "no $shard: task $((i - 1)) wrote no shard"
-  [ "$(tail -n 1 "$shard")" = "# complete" ] || die "$shard is not marked complete"
-done
-outs=$(find "$TMP/array" -name "slurm-${JOB}_*.out" | wc -l)
-[ "$outs" -eq "$TASKS" ] || die "$outs task outputs slurm-${JOB}_*.out, expected $TASKS"
+submit
 "$BIN" sweep merge "$TMP/array"
 t=$(date +%s.%N)
 "$BIN" --quiet sweep "$SWEEP" --out "$TMP/single"
@@ -193,3 +197,19 @@ say "the same sweep in one process: $(since "$t") s"
 cmp "$TMP/array/runs.csv" "$TMP/single/runs.csv" \
   || die "runs.csv of the $TASKS-task array differs from the one-process run's"
 say "runs.csv identical ($(grep -vc '^#' "$TMP/single/runs.csv") lines incl. the header); total $(since "$START") s"
+
+# 5. Re-submitted after a task was killed mid-way (its shard cut after one row, with a torn
+# line) and another never ran (no shard): the printed script's --resume completes both.
+shard=$TMP/array/shard-2-of-$TASKS.csv
+head -n 3 "$shard" >"$shard.cut" && printf '1,2,345' >>"$shard.cut" && mv "$shard.cut" "$shard"
+rm "$TMP/array/shard-4-of-$TASKS.csv" "$TMP/array/runs.csv"
+mkdir "$TMP/before" && cp "$TMP"/array/shard-{1,3}-of-$TASKS.csv "$TMP/before/"
+submit
+for i in 1 3; do
+  cmp "$TMP/before/shard-$i-of-$TASKS.csv" "$TMP/array/shard-$i-of-$TASKS.csv" \
+    || die "the complete shard $i/$TASKS changed when its task was re-submitted"
+done
+"$BIN" sweep merge "$TMP/array"
+cmp "$TMP/array/runs.csv" "$TMP/single/runs.csv" \
+  || die "runs.csv after the re-submitted array differs from the one-process run's"
+say "re-submitted array resumed: runs.csv identical again; total $(since "$START") s"
