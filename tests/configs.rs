@@ -5,12 +5,17 @@ use shepherd::scenario::builtin::{builtin, BUILTIN_CONFIGS};
 use shepherd::scenario::Scenario;
 use std::path::Path;
 
-/// Every `.toml` under `configs/` (one level of sub-folders, e.g. `configs/authors/`).
+/// Every `.toml` under `configs/` (one level of sub-folders, e.g. `configs/authors/`), except
+/// the sweep files of `configs/sweeps/` (not scenarios: the shepherd-sweep crate's tests and
+/// `.ci/slurm.sh` load them).
 fn config_files() -> Vec<std::path::PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
     let mut files = Vec::new();
     for entry in std::fs::read_dir(&dir).unwrap() {
         let p = entry.unwrap().path();
+        if p.ends_with("sweeps") {
+            continue;
+        }
         if p.is_dir() {
             for sub in std::fs::read_dir(&p).unwrap() {
                 files.push(sub.unwrap().path());
