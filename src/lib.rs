@@ -52,7 +52,10 @@
 //! | [`de`] | `shepherd-de` | self-adaptive DE for bounded, constrained problems |
 //! | [`flock`] | `shepherd-flock` | the Strömbom model, obstacles, Strömbom and UNSWDST policies |
 //! | [`planning`] | `shepherd-planning` | path problems, exact reference, the UNSWDST1 policy |
-//! | [`experiments`] | `shepherd-experiments` | scenarios, runner, the paper's tables and report |
+//! | [`scenario`] | `shepherd-scenario` | scenario files: schema, validation, one-line errors |
+//! | [`experiments`] | `shepherd-experiments` | runner, the paper's tables, robustness suite, report |
+//! | [`sweep`] | `shepherd-sweep` | parameter sweeps, Slurm shards, resumable rows, merge |
+//! | [`stats`] | `shepherd-stats` | Wilson, bootstrap CI, Mann–Whitney U, A12, Holm |
 
 pub use shepherd_de as de;
 pub use shepherd_experiments as experiments;
@@ -60,6 +63,8 @@ pub use shepherd_flock as flock;
 pub use shepherd_geom as geom;
 pub use shepherd_planning as planning;
 pub use shepherd_scenario as scenario;
+pub use shepherd_stats as stats;
+pub use shepherd_sweep as sweep;
 
 /// The README's Rust examples, compiled and run as doc tests.
 #[cfg(doctest)]

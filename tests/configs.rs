@@ -6,14 +6,14 @@ use shepherd::scenario::Scenario;
 use std::path::Path;
 
 /// Every `.toml` under `configs/` (one level of sub-folders, e.g. `configs/authors/`), except
-/// the sweep files of `configs/sweeps/` (not scenarios: the shepherd-sweep crate's tests and
-/// `.ci/slurm.sh` load them).
+/// the sweep files of `configs/sweeps/` and `configs/studies/` (not scenarios: the
+/// shepherd-sweep crate's tests, `.ci/slurm.sh` and `shepherd sweep --check` load them).
 fn config_files() -> Vec<std::path::PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
     let mut files = Vec::new();
     for entry in std::fs::read_dir(&dir).unwrap() {
         let p = entry.unwrap().path();
-        if p.ends_with("sweeps") {
+        if p.ends_with("sweeps") || p.ends_with("studies") {
             continue;
         }
         if p.is_dir() {
