@@ -5,13 +5,16 @@ use crate::{command_line, global, say};
 use anyhow::{Context as _, Result};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use shepherd_experiments::{write_manifest, MANIFEST};
-use shepherd_sweep::{merge, slurm_script, Shard, ShardRun, SlurmOptions, Sweep, RUNS_CSV};
+use shepherd_sweep::{
+    merge, report, slurm_script, Shard, ShardRun, SlurmOptions, SummaryReport, Sweep, RUNS_CSV,
+};
 use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// `shepherd sweep FILE [--out DIR] [--resume] [--shard I/N]`, `shepherd sweep FILE --slurm
-/// ...`, `shepherd sweep FILE --check`, or `shepherd sweep merge DIR [--partial]`.
+/// ...`, `shepherd sweep FILE --check`, `shepherd sweep merge DIR [--partial]`, or `shepherd
+/// sweep report DIR`.
 #[derive(clap::Args)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub(crate) struct SweepArgs {
@@ -59,7 +62,8 @@ pub(crate) struct SweepArgs {
 
 #[derive(clap::Subcommand)]
 enum SweepAction {
-    /// Merge the shard files of DIR into DIR/runs.csv (sorted by cell and run) and write
+    /// Merge the shard files of DIR into DIR/runs.csv (sorted by cell and run), write the
+    /// summaries beside it (summary.md/.json/.csv, comparisons.csv, chart-*.svg) and
     /// DIR/manifest.json; fails (exit 1) when runs are missing, unless --partial.
     Merge {
         /// The directory the shards wrote (their --out).
@@ -68,11 +72,19 @@ enum SweepAction {
         #[arg(long)]
         partial: bool,
     },
+    /// Write the summaries of DIR/runs.csv again (summary.md/.json/.csv, comparisons.csv,
+    /// chart-*.svg) and DIR/manifest.json.
+    Report {
+        /// The directory holding runs.csv.
+        dir: PathBuf,
+    },
 }
 
 pub(crate) fn cmd_sweep(args: SweepArgs) -> Result<()> {
-    if let Some(SweepAction::Merge { dir, partial }) = args.action {
-        return cmd_merge(&dir, partial);
+    match args.action {
+        Some(SweepAction::Merge { dir, partial }) => return cmd_merge(&dir, partial),
+        Some(SweepAction::Report { dir }) => return cmd_report(&dir),
+        None => {}
     }
     let Some(file) = args.file else {
         anyhow::bail!("give a sweep file, or `merge DIR`");
@@ -138,11 +150,18 @@ pub(crate) fn cmd_sweep(args: SweepArgs) -> Result<()> {
         ));
     }
     let merged = merge(out, false)?;
-    write_set_manifest(out, &merged.shards, Some(sweep.seed()), &[("runs", runs_s)])?;
+    write_set_manifest(
+        out,
+        &merged.shards,
+        &merged.summary,
+        Some(sweep.seed()),
+        &[("runs", runs_s)],
+    )?;
     say(format_args!(
-        "{done}; {} rows in {}, manifest.json",
+        "{done}; {} rows in {}; {}, manifest.json",
         merged.rows,
-        merged.path.display()
+        merged.path.display(),
+        summary_line(&merged.summary)
     ))
 }
 
@@ -153,6 +172,7 @@ fn cmd_merge(dir: &Path, partial: bool) -> Result<()> {
     write_set_manifest(
         dir,
         &merged.shards,
+        &merged.summary,
         None,
         &[("merge", start.elapsed().as_secs_f64())],
     )?;
@@ -162,24 +182,74 @@ fn cmd_merge(dir: &Path, partial: bool) -> Result<()> {
         String::new()
     };
     say(format_args!(
-        "merged {} shard file(s): {} rows{missing} in {}, manifest.json",
+        "merged {} shard file(s): {} rows{missing} in {}; {}, manifest.json",
         merged.shards.len(),
         merged.rows,
-        merged.path.display()
+        merged.path.display(),
+        summary_line(&merged.summary)
     ))
 }
 
-/// `manifest.json` of the set: runs.csv and the shard logs it was merged from.
+fn cmd_report(dir: &Path) -> Result<()> {
+    let start = Instant::now();
+    let _ = std::fs::remove_file(dir.join(MANIFEST));
+    let summary = report(dir)?;
+    // The shard logs stay listed in the manifest when they are still there.
+    let shards: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|entries| {
+            let mut v: Vec<PathBuf> = entries
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| {
+                    p.file_name()
+                        .map(|n| n.to_string_lossy())
+                        .is_some_and(|n| n.starts_with("shard-") && n.ends_with(".csv"))
+                })
+                .collect();
+            v.sort();
+            v
+        })
+        .unwrap_or_default();
+    write_set_manifest(
+        dir,
+        &shards,
+        &summary,
+        None,
+        &[("report", start.elapsed().as_secs_f64())],
+    )?;
+    say(format_args!("{}, manifest.json", summary_line(&summary)))
+}
+
+/// `wrote summary.md, ... in DIR (C cells, K comparisons)`.
+fn summary_line(s: &SummaryReport) -> String {
+    let names: Vec<String> = s
+        .files
+        .iter()
+        .filter_map(|p| p.file_name())
+        .map(|n| n.to_string_lossy().into_owned())
+        .collect();
+    format!(
+        "summaries of {} cells and {} comparisons: {}",
+        s.cells,
+        s.comparisons,
+        names.join(", ")
+    )
+}
+
+/// `manifest.json` of the set: runs.csv, its summaries and the shard logs it was merged from.
 fn write_set_manifest(
     dir: &Path,
     shards: &[PathBuf],
+    summary: &SummaryReport,
     seed: Option<u64>,
     timings: &[(&str, f64)],
 ) -> Result<()> {
     let mut files = vec![RUNS_CSV.to_string()];
     files.extend(
-        shards
+        summary
+            .files
             .iter()
+            .chain(shards)
             .filter_map(|p| p.file_name())
             .map(|n| n.to_string_lossy().into_owned()),
     );

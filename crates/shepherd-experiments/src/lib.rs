@@ -15,6 +15,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod compare;
 mod figures;
 pub mod layout;
 mod output;
@@ -29,6 +30,7 @@ mod stream;
 mod tables;
 mod which_model;
 
+pub use compare::RowComparison;
 pub use figures::{scenario_svg, trajectory_csv, trajectory_svg};
 pub use output::{begin_set, write_atomic, write_manifest, AtomicFile, OutputError, MANIFEST};
 pub use planning::{

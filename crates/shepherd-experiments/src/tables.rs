@@ -1,6 +1,7 @@
 //! The paper's tables: which scenarios they run, and their rendering (text in the paper's
 //! layout with the paper's values beside ours, Markdown, JSON, and every run as CSV).
 
+use crate::compare::{compare_rows, comparisons_markdown, RowComparison};
 use crate::paper::{self, PaperCell};
 use crate::runner::{run_all, RunError, RunSet};
 use crate::stats::StepStats;
@@ -85,6 +86,9 @@ pub struct ReproTable {
     pub rows: Vec<TableRow>,
     /// Decisions that matter for reading the table (criterion, cap, spawn, ...).
     pub notes: Vec<String>,
+    /// Each row's comparison of the two policies (Mann–Whitney U, Holm, A12); empty for a
+    /// table of one policy.
+    pub comparisons: Vec<RowComparison>,
     /// Wall-clock seconds spent running its runs. Not serialised: timings go to the set's
     /// manifest, so two identical reproductions write identical result files.
     #[serde(skip)]
@@ -154,6 +158,7 @@ impl TablePlan {
                 cells,
             });
         }
+        table.comparisons = compare_rows(&table.rows);
         table.elapsed_s = elapsed_s;
         table
     }
@@ -258,6 +263,7 @@ pub fn table1_plan(model: PaperModel, runs: Option<usize>) -> Result<TablePlan, 
             policies: policies.to_vec(),
             rows: Vec::new(),
             notes,
+            comparisons: Vec::new(),
             elapsed_s: 0.0,
         },
         rows,
@@ -374,6 +380,7 @@ fn table2_variant(
             policies: policies.to_vec(),
             rows: Vec::new(),
             notes,
+            comparisons: Vec::new(),
             elapsed_s: 0.0,
         },
         rows,
@@ -589,6 +596,10 @@ impl ReproTable {
         for n in &self.notes {
             let _ = writeln!(out, "- {n}");
         }
+        out.push_str(&comparisons_markdown(
+            &self.label_headers,
+            &self.comparisons,
+        ));
         out
     }
 

@@ -96,6 +96,18 @@ impl SweepError {
         Self::new(&origin, line, "", ErrorKind::Output).said(message, hint)
     }
 
+    /// A field of an output file's row (or header) that is not what this crate writes.
+    pub(crate) fn row_field(
+        path: &std::path::Path,
+        line: usize,
+        field: &str,
+        message: impl Into<String>,
+        hint: impl Into<String>,
+    ) -> Self {
+        let origin = path.display().to_string();
+        Self::new(&origin, Some(line), field, ErrorKind::Output).said(message, hint)
+    }
+
     pub(crate) fn mismatch(path: &std::path::Path, message: impl Into<String>) -> Self {
         let origin = path.display().to_string();
         Self::new(&origin, Some(1), "", ErrorKind::Mismatch).said(

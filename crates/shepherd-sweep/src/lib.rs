@@ -8,6 +8,7 @@ mod rows;
 mod run;
 mod shard;
 mod slurm;
+mod summary;
 mod sweep;
 
 pub use error::SweepError;
@@ -17,4 +18,5 @@ pub use rows::OUTCOME_COLUMNS;
 pub use run::{ShardReport, ShardRun};
 pub use shard::{Shard, ShardError, MAX_SHARDS};
 pub use slurm::{slurm_script, SlurmOptions};
+pub use summary::{report, SummaryReport, MAX_FACETS, SUMMARY_FILES, SUMMARY_FORMAT};
 pub use sweep::{Cell, Sweep, MAX_CELLS, MAX_JOBS};

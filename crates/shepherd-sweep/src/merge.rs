@@ -21,6 +21,8 @@ pub struct MergeReport {
     pub rows: usize,
     /// Runs of the sweep with no row (0 unless `allow_partial`).
     pub missing: usize,
+    /// The summaries written beside `runs.csv` ([`report`](crate::report)).
+    pub summary: crate::SummaryReport,
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same directory, renamed into
@@ -59,8 +61,8 @@ fn shard_files(dir: &Path) -> Result<Vec<PathBuf>, SweepError> {
 
 /// Merges every shard log in `dir` into `dir/runs.csv` (written atomically): the first line
 /// of metadata without the shard, the header, every run's row sorted by (cell, run), and
-/// `# complete` (or, with `allow_partial` and runs missing, `# partial: K of T runs missing`).
-/// The same sweep gives the same bytes whatever the sharding, threads or order of completion.
+/// `# complete` (or, with `allow_partial` and runs missing, `# partial: K of T runs missing`);
+/// then the summaries beside it ([`report`](crate::report)). The same sweep gives the same bytes whatever the sharding, threads or order of completion.
 ///
 /// # Errors
 /// No shard log; a log of a different sweep ([`SweepError::is_mismatch`]) or with another
@@ -171,12 +173,13 @@ pub fn merge(dir: &Path, allow_partial: bool) -> Result<MergeReport, SweepError>
         text.extend(format!("# partial: {missing} of {total} runs missing\n").as_bytes());
     }
     write_atomic(&out, &text)?;
-    // The statistics plug in here: shepherd-stats will read `rows` (grouped by cell, compared
-    // along `meta.comparison`) and write `summary.csv` beside `runs.csv`.
+    // The summaries read runs.csv back, so `report DIR` later writes the same bytes.
+    let summary = crate::report(dir)?;
     Ok(MergeReport {
         path: out,
         shards,
         rows: rows.len(),
         missing,
+        summary,
     })
 }

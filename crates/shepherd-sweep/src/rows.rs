@@ -1,5 +1,5 @@
 //! The rows: one per run, in CSV under a first line of metadata (`# shepherd-sweep/1
-//! sweep=HASH cells=C runs=R [comparison=K] [shard=I/N]`), and the reading of such a file back
+//! sweep=HASH cells=C runs=R seed=S [comparison=K] [shard=I/N]`), and the reading of such a file back
 //! (a torn last line dropped, every row checked).
 
 use crate::sweep::FORMAT;
@@ -34,6 +34,8 @@ pub(crate) struct Meta {
     pub(crate) hash: String,
     pub(crate) cells: usize,
     pub(crate) runs: usize,
+    /// The sweep's base seed (`None` in a file written before the summaries needed it).
+    pub(crate) seed: Option<u64>,
     pub(crate) comparison: Option<String>,
     pub(crate) shard: Option<Shard>,
 }
@@ -44,6 +46,7 @@ impl Meta {
             hash: sweep.hash().to_string(),
             cells: sweep.cells().len(),
             runs: sweep.runs(),
+            seed: Some(sweep.seed()),
             comparison: sweep.comparison().map(str::to_string),
             shard,
         }
@@ -54,6 +57,9 @@ impl Meta {
             "# {FORMAT} sweep={} cells={} runs={}",
             self.hash, self.cells, self.runs
         );
+        if let Some(seed) = self.seed {
+            s += &format!(" seed={seed}");
+        }
         if let Some(c) = &self.comparison {
             s += &format!(" comparison={c}");
         }
@@ -72,6 +78,7 @@ impl Meta {
             hash: String::new(),
             cells: 0,
             runs: 0,
+            seed: None,
             comparison: None,
             shard: None,
         };
@@ -81,6 +88,7 @@ impl Meta {
                 "sweep" => meta.hash = v.to_string(),
                 "cells" => meta.cells = v.parse().ok()?,
                 "runs" => meta.runs = v.parse().ok()?,
+                "seed" => meta.seed = Some(v.parse().ok()?),
                 "comparison" => meta.comparison = Some(v.to_string()),
                 "shard" => meta.shard = Some(v.parse().ok()?),
                 _ => return None,
@@ -161,6 +169,8 @@ pub(crate) struct RowFile {
     pub(crate) header: csv::StringRecord,
     /// `(cell, run, record)` in file order.
     pub(crate) rows: Vec<(usize, usize, csv::StringRecord)>,
+    /// The 1-based line of each row, in the order of `rows`.
+    pub(crate) lines: Vec<usize>,
     pub(crate) complete: bool,
     /// Bytes up to the end of the last whole line (a torn last line is beyond).
     pub(crate) whole_len: usize,
@@ -196,6 +206,7 @@ pub(crate) fn read_rows(path: &Path, bytes: &[u8]) -> Result<Option<RowFile>, Sw
     };
     let header = parse(second, 2)?;
     let mut rows = Vec::new();
+    let mut row_lines = Vec::new();
     let mut complete = false;
     for (i, line) in lines.enumerate() {
         let n = i + 3;
@@ -215,7 +226,10 @@ pub(crate) fn read_rows(path: &Path, bytes: &[u8]) -> Result<Option<RowFile>, Sw
             index(0, meta.cells),
             index(1, meta.runs),
         ) {
-            (true, Some(cell), Some(run)) => rows.push((cell, run, record)),
+            (true, Some(cell), Some(run)) => {
+                rows.push((cell, run, record));
+                row_lines.push(n);
+            }
             _ => {
                 return Err(SweepError::output(
                     path,
@@ -236,6 +250,7 @@ pub(crate) fn read_rows(path: &Path, bytes: &[u8]) -> Result<Option<RowFile>, Sw
         meta,
         header,
         rows,
+        lines: row_lines,
         complete,
         whole_len,
     }))

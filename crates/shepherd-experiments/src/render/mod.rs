@@ -9,6 +9,7 @@
 mod anim;
 mod axis;
 mod chart;
+mod line;
 #[cfg(test)]
 mod png;
 mod svg;
@@ -19,4 +20,5 @@ pub use axis::{
 
 pub use anim::{Animation, AnimationFrame};
 pub use chart::{series_colour, BarChart, BarGroup, BarValue, ChartLayout};
+pub use line::{stacked_svg, LineChart, LineLayout, LinePoint, LineSeries};
 pub use svg::{extent, FieldLayout, LegendEntry, Palette, SvgCanvas, Swatch};
