@@ -132,10 +132,52 @@ fn shards_merged_give_the_bytes_of_one_process_and_merge_reports_missing_runs() 
             assert!(partial.ends_with("# partial: 16 of 48 runs missing\n"));
         }
     }
-    ok(&["sweep", "merge", s(&sharded)]);
-    assert_eq!(
-        std::fs::read(sharded.join("runs.csv")).unwrap(),
-        std::fs::read(whole.join("runs.csv")).unwrap()
+    let merged = ok(&["sweep", "merge", s(&sharded)]);
+    assert!(
+        merged.contains("summaries of 4 cells and 2 comparisons"),
+        "{merged}"
+    );
+    // runs.csv and every summary: the same bytes as one process's.
+    for name in [
+        "runs.csv",
+        "summary.md",
+        "summary.json",
+        "summary.csv",
+        "comparisons.csv",
+        "chart-flock.n-steps.svg",
+        "chart-flock.n-success.svg",
+    ] {
+        assert_eq!(
+            std::fs::read(sharded.join(name)).unwrap(),
+            std::fs::read(whole.join(name)).unwrap(),
+            "{name}"
+        );
+    }
+    // `sweep report` writes them again, byte for byte, and lists them in the manifest.
+    let before = std::fs::read(whole.join("summary.json")).unwrap();
+    std::fs::remove_file(whole.join("summary.md")).unwrap();
+    let out = ok(&["sweep", "report", s(&whole)]);
+    assert!(out.contains("summary.md, summary.json"), "{out}");
+    assert_eq!(std::fs::read(whole.join("summary.json")).unwrap(), before);
+    assert!(whole.join("summary.md").exists());
+    let manifest = std::fs::read_to_string(whole.join("manifest.json")).unwrap();
+    assert!(manifest.contains("comparisons.csv") && manifest.contains("shard-1-of-1.csv"));
+    // A malformed runs.csv: one line naming the file, the line and the field; exit 1.
+    let runs = std::fs::read_to_string(whole.join("runs.csv")).unwrap();
+    let bad = dir.join("bad");
+    std::fs::create_dir_all(&bad).unwrap();
+    let mut lines: Vec<String> = runs.lines().map(String::from).collect();
+    let mut fields: Vec<String> = lines[4].split(',').map(String::from).collect();
+    fields[5] = "many".into();
+    lines[4] = fields.join(",");
+    std::fs::write(bad.join("runs.csv"), lines.join("\n") + "\n").unwrap();
+    let failed = shepherd(&["sweep", "report", s(&bad)]);
+    assert_eq!(failed.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&failed.stderr);
+    assert!(
+        err.contains("runs.csv:5: steps: `many` is not a whole number of steps")
+            && err.lines().count() == 1,
+        "{err}"
     );
     // A Slurm array task takes its shard from the environment (ids 1..=3 here).
     let slurm = dir.join("slurm");

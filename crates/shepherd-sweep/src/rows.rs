@@ -94,7 +94,13 @@ impl Meta {
                 _ => return None,
             }
         }
-        (!meta.hash.is_empty()).then_some(meta)
+        // Within the sweep's limits, so that no count read here can overflow or exhaust memory.
+        let sane = meta.cells <= crate::MAX_CELLS
+            && meta
+                .cells
+                .checked_mul(meta.runs)
+                .is_some_and(|j| j <= crate::MAX_JOBS);
+        (!meta.hash.is_empty() && sane).then_some(meta)
     }
 }
 
