@@ -4,7 +4,6 @@
 use super::axis::{
     nice_step, text_width, tick_label, ticks, value_axis, Rect, COLUMN_PT, MIN_FONT_PT,
 };
-use super::chart::series_colour;
 use super::svg::{escape, wrap};
 use std::fmt::Write as _;
 
@@ -46,6 +45,15 @@ pub struct LineChart {
 
 /// Picture units per point at the print width.
 const U: f64 = 2.0;
+
+/// Line colours (the dark tab10 hues), cycled beyond eight series.
+const LINE_COLOURS: [&str; 8] = [
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+];
+
+fn series_colour(i: usize) -> &'static str {
+    LINE_COLOURS[i % LINE_COLOURS.len()]
+}
 
 /// Where a [`LineChart`]'s parts go, in picture units (y down).
 #[derive(Debug, Clone, PartialEq)]
@@ -125,7 +133,8 @@ impl LineChart {
         let plot = Rect {
             x: left,
             y: legend.bottom() + line,
-            w: width - left - 8.0 * U,
+            // Room for half the last x tick label beyond the plot's right edge.
+            w: width - left - 4.0 * U - 0.5 * text_width(&tick_label(x1, x_step), size),
             h: 0.55 * COLUMN_PT * U,
         };
         LineLayout {
@@ -204,7 +213,7 @@ impl LineChart {
             escape(&self.y_label)
         );
         for (i, series) in self.series.iter().enumerate() {
-            let colour = series_colour(2 * i);
+            let colour = series_colour(i);
             // The band: one closed polygon per run of consecutive points with a band.
             let mut band = String::new();
             for run in series
@@ -279,7 +288,7 @@ impl LineChart {
                 s,
                 r#"<path d="M{x:.1} {y:.1}H{:.1}" stroke="{}" stroke-width="2.4"/><text x="{:.1}" y="{:.1}" font-size="{size:.1}">{}</text>"#,
                 x + swatch,
-                series_colour(2 * i),
+                series_colour(i),
                 x + swatch + 0.4 * size,
                 y + 0.35 * size,
                 escape(&series.name)
