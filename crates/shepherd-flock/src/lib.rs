@@ -44,6 +44,7 @@ mod dog;
 mod error;
 mod forces;
 mod obstacles;
+mod outcome;
 mod params;
 mod policy;
 mod record;
@@ -59,6 +60,7 @@ pub use dog::{
 };
 pub use error::{ParamsError, SetupError, SpawnError};
 pub use obstacles::{obstacle_repulsion, resolve_position, MAX_RESOLVE_PASSES};
+pub use outcome::{Divergence, ModeCounts, RunOutcome};
 pub use params::{ModelKind, ModelParams, NeighbourRule, MAX_LENGTH, MAX_WEIGHT};
 pub use policy::{DogCommand, DogMode, HerdingPolicy, StrombomPolicy, UnswdstPolicy, WorldView};
 pub use rand_chacha::ChaCha8Rng;
@@ -66,7 +68,7 @@ pub use record::{AgentRecord, Frame, NoRecorder, Recorder, Trajectory, Trajector
 pub use scene::{default_step_cap, spawn_uniform, AgentKind, Field, Goal, Setup, SuccessCriterion};
 pub use shepherd_geom::math::Vec2;
 pub use shepherd_geom::Circle;
-pub use simulation::{streams, Divergence, ModeCounts, RunOutcome, Simulation};
+pub use simulation::{streams, Simulation};
 pub use vecmath::{random_unit, unit};
 
 /// The README's examples, compiled and run as doctests.

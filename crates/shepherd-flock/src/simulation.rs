@@ -5,6 +5,7 @@ use crate::dog::{dog_must_stop, flock_spread, gcm};
 use crate::error::SetupError;
 use crate::forces::{sheep_headings, SheepScratch};
 use crate::obstacles::{obstacle_repulsion, resolve_position};
+use crate::outcome::{Divergence, ModeCounts, RunOutcome};
 use crate::params::{ModelKind, ModelParams};
 use crate::policy::{DogMode, HerdingPolicy, WorldView};
 use crate::record::{Frame, Recorder};
@@ -12,7 +13,6 @@ use crate::scene::{AgentKind, Field, Goal, Setup};
 use crate::vecmath::{random_unit, unit};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 
@@ -31,88 +31,6 @@ pub mod streams {
     pub const SPAWN: u64 = 3;
     /// The authors' model's initial sheep velocities.
     pub const INIT: u64 = 4;
-}
-
-/// How many dog-steps were spent in each mode during a run (summed over dogs).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct ModeCounts {
-    /// [`DogMode::Collecting`].
-    pub collecting: u64,
-    /// [`DogMode::Driving`].
-    pub driving: u64,
-    /// [`DogMode::FollowingPath`].
-    pub following_path: u64,
-    /// [`DogMode::DrivingPath`].
-    pub driving_path: u64,
-    /// [`DogMode::Idle`].
-    pub idle: u64,
-    /// [`DogMode::Other`].
-    pub other: u64,
-    /// Dog-steps in which the stop rule held the dog (whatever the mode).
-    pub stopped: u64,
-}
-
-impl ModeCounts {
-    fn add(&mut self, mode: DogMode, stopped: bool) {
-        match mode {
-            DogMode::Collecting => self.collecting += 1,
-            DogMode::Driving => self.driving += 1,
-            DogMode::FollowingPath => self.following_path += 1,
-            DogMode::DrivingPath => self.driving_path += 1,
-            DogMode::Idle => self.idle += 1,
-            DogMode::Other(_) => self.other += 1,
-        }
-        self.stopped += u64::from(stopped);
-    }
-}
-
-/// The first agent whose position stopped being finite, and when (see
-/// [`Simulation::diverged`]). Validated parameters and positions keep every run finite; this is
-/// the guard that turns a violation of that into a stop instead of a run of NaNs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Divergence {
-    /// The step after which the position was non-finite (1 = the first step).
-    pub step: u64,
-    /// Sheep or dog.
-    pub kind: AgentKind,
-    /// Its index.
-    pub index: usize,
-}
-
-impl std::fmt::Display for Divergence {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let kind = match self.kind {
-            AgentKind::Sheep => "sheep",
-            AgentKind::Dog => "dog",
-        };
-        write!(
-            f,
-            "the position of {kind} {} became non-finite at step {}",
-            self.index, self.step
-        )
-    }
-}
-
-/// The result of [`Simulation::run`].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct RunOutcome {
-    /// Whether the goal's success criterion was met within the step cap.
-    pub success: bool,
-    /// Steps taken (since the simulation was built) when the run ended.
-    pub steps: u64,
-    /// Largest distance from the GCM to a sheep at the end.
-    pub final_spread: f64,
-    /// The GCM at the end.
-    pub final_gcm: Vec2,
-    /// Distance from the final GCM to the goal's centre.
-    pub final_gcm_to_goal: f64,
-    /// Sheep within the goal radius at the end.
-    pub sheep_in_goal: usize,
-    /// Dog-steps per mode during this run.
-    pub modes: ModeCounts,
-    /// Set if the run stopped because a position became non-finite (never with validated
-    /// inputs; `success` is then false).
-    pub diverged: Option<Divergence>,
 }
 
 /// A running simulation: sheep, dog(s), obstacles, field, goal and the seeded RNG streams.
@@ -420,6 +338,9 @@ impl Simulation {
         policy.reset();
         recorder.record(&self.frame());
         let mut modes = ModeCounts::default();
+        let mut disturbed = ModeCounts::default();
+        let r_s2 = self.params.sheep_dog_range * self.params.sheep_dog_range;
+        let mut near = vec![0u64; self.dogs.len()];
         let success = loop {
             if self.is_success() {
                 break true;
@@ -427,9 +348,19 @@ impl Simulation {
             if self.steps >= self.goal.max_steps || self.diverged.is_some() {
                 break false;
             }
+            // The sheep within r_s of each dog at the start of the step (the state the step's
+            // forces read), attributed to the mode the policy gives the dog in it.
+            for (k, &d) in near.iter_mut().zip(&self.dogs) {
+                *k = self
+                    .sheep
+                    .iter()
+                    .filter(|s| s.distance_squared(d) < r_s2)
+                    .count() as u64;
+            }
             self.step(policy);
-            for (&m, &s) in self.modes.iter().zip(&self.stopped) {
-                modes.add(m, s);
+            for ((&m, &s), &k) in self.modes.iter().zip(&self.stopped).zip(&near) {
+                modes.add(m, s, 1);
+                disturbed.add(m, s, k);
             }
             recorder.record(&self.frame());
         };
@@ -442,6 +373,7 @@ impl Simulation {
             final_gcm_to_goal: g.distance(self.goal.region.center),
             sheep_in_goal: self.sheep.iter().filter(|&&s| self.goal.within(s)).count(),
             modes,
+            disturbed,
             diverged: self.diverged,
         }
     }

@@ -28,6 +28,15 @@ impl Dimension {
         self.keys.iter().map(|(k, l)| (k.as_str(), *l))
     }
 
+    /// The line and values of `key`, if it is one of this dimension's keys.
+    pub(crate) fn values_of(&self, key: &str) -> Option<(usize, &[toml::Value])> {
+        self.keys
+            .iter()
+            .zip(&self.values)
+            .find(|((k, _), _)| k == key)
+            .map(|((_, l), v)| (*l, v.as_slice()))
+    }
+
     pub(crate) fn len(&self) -> usize {
         self.values.first().map_or(1, Vec::len)
     }

@@ -21,7 +21,7 @@ type SpannedTable = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct FileSweep {
-    pub(crate) base: Spanned<String>,
+    pub(crate) base: Option<Spanned<String>>,
     pub(crate) runs: Option<Spanned<i64>>,
     pub(crate) seed: Option<Spanned<i64>>,
     pub(crate) comparison: Option<Spanned<String>>,

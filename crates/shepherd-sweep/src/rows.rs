@@ -1,4 +1,4 @@
-//! The rows: one per run, in CSV under a first line of metadata (`# shepherd-sweep/1
+//! The rows: one per run, in CSV under a first line of metadata (`# shepherd-sweep/2
 //! sweep=HASH cells=C runs=R [comparison=K] [shard=I/N]`), and the reading of such a file back
 //! (a torn last line dropped, every row checked).
 
@@ -23,6 +23,8 @@ pub const OUTCOME_COLUMNS: &[&str] = &[
     "idle",
     "other",
     "stopped",
+    "disturbed",
+    "disturbed_following_path",
 ];
 
 /// The last line of a finished file.
@@ -138,6 +140,8 @@ pub(crate) fn run_fields(
             m.idle,
             m.other,
             m.stopped,
+            o.disturbed.total(),
+            o.disturbed.following_path,
         ]
         .map(|x| x.to_string()),
     );

@@ -3,7 +3,7 @@
 
 use crate::expand::{assignment, cell_count, set_dotted, Dimension};
 use crate::file::{
-    base_text, builtin_names, dimensions, line_of, parse_file, read_text, runs_and_seed,
+    base_text, builtin_names, dimensions, line_of, parse_file, read_text, runs_and_seed, FileSweep,
 };
 use crate::SweepError;
 use shepherd_experiments::run_seed;
@@ -16,7 +16,7 @@ pub const MAX_CELLS: usize = 100_000;
 pub const MAX_JOBS: usize = 10_000_000;
 
 /// The version of the row format and of the hash's input; part of every output's first line.
-pub(crate) const FORMAT: &str = "shepherd-sweep/1";
+pub(crate) const FORMAT: &str = "shepherd-sweep/2";
 
 /// One cell: a value for every axis, and the base scenario with those values.
 #[derive(Debug, Clone)]
@@ -68,40 +68,10 @@ impl Sweep {
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, SweepError> {
         let origin = path.display().to_string();
         let file = parse_file(text, &origin)?;
-        let base_line = Some(line_of(text, file.base.span().start));
-        let Some((base_text, base_path)) = base_text(file.base.get_ref(), path) else {
-            return Err(SweepError::invalid(
-                &origin,
-                base_line,
-                "base",
-                format!("no built-in scenario `{}`", file.base.get_ref()),
-                format!(
-                    "use a file (\"x.toml\", relative to this file) or one of: {}",
-                    builtin_names().join(", ")
-                ),
-            ));
-        };
-        let base_origin = base_path.display().to_string();
-        let base_text = if base_text.is_empty() {
-            read_text(&base_path)?
-        } else {
-            base_text
-        };
-        let rejected = |e| {
-            SweepError::scenario(
-                &origin,
-                base_line,
-                "base",
-                "the base scenario is rejected",
-                e,
-            )
-        };
-        let base = Scenario::from_toml_str(&base_text, &base_origin).map_err(rejected)?;
-        let table: toml::Table = base_text
-            .parse()
-            .map_err(|_| SweepError::invalid(&base_origin, None, "", "is not TOML", "fix it"))?;
-        let (runs, seed) = runs_and_seed(&file, &base, text, &origin)?;
         let dims = dimensions(&file, text, &origin)?;
+        let bases = Bases::load(&file, &dims, text, path, &origin)?;
+        let base = &bases.list[0].1;
+        let (runs, seed) = runs_and_seed(&file, &base.scenario, text, &origin)?;
         let Some(count) = cell_count(&dims, MAX_CELLS) else {
             return Err(SweepError::invalid(
                 &origin,
@@ -127,7 +97,7 @@ impl Sweep {
             .collect();
         let mut cells = Vec::with_capacity(count);
         for index in 0..count {
-            cells.push(cell(&dims, index, &table, &base_origin, &origin)?);
+            cells.push(cell(&dims, index, &bases, &origin)?);
         }
         let comparison = file.comparison.map(|c| c.into_inner());
         let hash = hash(runs, seed, comparison.as_deref(), &axes, &cells);
@@ -183,21 +153,145 @@ impl Sweep {
     }
 }
 
+/// A base scenario: the scenario, its TOML table and its name in errors.
+struct Base {
+    scenario: Scenario,
+    table: toml::Table,
+    origin: String,
+}
+
+impl Base {
+    /// The base `name` (a built-in or a file relative to the sweep file at `path`), read and
+    /// validated; errors point at `line` of the sweep file.
+    fn load(name: &str, path: &Path, line: usize, origin: &str) -> Result<Self, SweepError> {
+        let Some((base_text, base_path)) = base_text(name, path) else {
+            return Err(SweepError::invalid(
+                origin,
+                Some(line),
+                "base",
+                format!("no built-in scenario `{name}`"),
+                format!(
+                    "use a file (\"x.toml\", relative to this file) or one of: {}",
+                    builtin_names().join(", ")
+                ),
+            ));
+        };
+        let base_origin = base_path.display().to_string();
+        let base_text = if base_text.is_empty() {
+            read_text(&base_path)?
+        } else {
+            base_text
+        };
+        let scenario = Scenario::from_toml_str(&base_text, &base_origin).map_err(|e| {
+            SweepError::scenario(
+                origin,
+                Some(line),
+                "base",
+                format!("the base scenario `{name}` is rejected"),
+                e,
+            )
+        })?;
+        let table = base_text
+            .parse()
+            .map_err(|_| SweepError::invalid(&base_origin, None, "", "is not TOML", "fix it"))?;
+        Ok(Self {
+            scenario,
+            table,
+            origin: base_origin,
+        })
+    }
+}
+
+/// The base scenarios of a sweep: the file's `base`, or each value of a `base` axis (the
+/// first is the default of `runs` and `seed`), by name.
+struct Bases {
+    list: Vec<(String, Base)>,
+}
+
+impl Bases {
+    fn load(
+        file: &FileSweep,
+        dims: &[Dimension],
+        text: &str,
+        path: &Path,
+        origin: &str,
+    ) -> Result<Self, SweepError> {
+        let axis = dims
+            .iter()
+            .find_map(|d| d.values_of(BASE_AXIS).map(|(line, v)| (line, v.to_vec())));
+        let mut list: Vec<(String, Base)> = Vec::new();
+        match (&file.base, axis) {
+            (Some(b), None) => {
+                let line = line_of(text, b.span().start);
+                list.push((String::new(), Base::load(b.get_ref(), path, line, origin)?));
+            }
+            (None, Some((line, values))) => {
+                for v in values {
+                    let Some(name) = v.as_str() else {
+                        return Err(SweepError::invalid(
+                            origin,
+                            Some(line),
+                            BASE_AXIS,
+                            format!("a base must be a name, got {v}"),
+                            "write base = [\"table2-6-small\", \"authors/table2-6-small\"]",
+                        ));
+                    };
+                    if list.iter().all(|(n, _)| n != name) {
+                        list.push((name.to_string(), Base::load(name, path, line, origin)?));
+                    }
+                }
+            }
+            (Some(_), Some((line, _))) => {
+                return Err(SweepError::invalid(
+                    origin,
+                    Some(line),
+                    BASE_AXIS,
+                    "is an axis and a key of the file",
+                    "remove the file's base = \"...\" (the axis gives every cell its base)",
+                ))
+            }
+            (None, None) => {
+                return Err(SweepError::invalid(
+                    origin,
+                    Some(1),
+                    "",
+                    "missing key `base`",
+                    "add base = \"table1\" (a built-in), base = \"scenario.toml\", or an axis base = [...]",
+                ))
+            }
+        }
+        Ok(Self { list })
+    }
+
+    /// The base of a cell whose `base` axis value is `name` (the only base without the axis).
+    fn get(&self, name: Option<&toml::Value>) -> &Base {
+        let name = name.and_then(toml::Value::as_str).unwrap_or("");
+        self.list
+            .iter()
+            .find(|(n, _)| n == name)
+            .map_or(&self.list[0].1, |(_, b)| b)
+    }
+}
+
+/// The axis that picks each cell's base scenario.
+const BASE_AXIS: &str = "base";
+
 /// The base table with cell `index`'s values, as a validated scenario.
-fn cell(
-    dims: &[Dimension],
-    index: usize,
-    base: &toml::Table,
-    base_origin: &str,
-    origin: &str,
-) -> Result<Cell, SweepError> {
+fn cell(dims: &[Dimension], index: usize, bases: &Bases, origin: &str) -> Result<Cell, SweepError> {
     let picks = assignment(dims, index);
-    let mut table = base.clone();
+    let base = bases.get(
+        picks
+            .iter()
+            .find(|(k, _, _)| *k == BASE_AXIS)
+            .map(|(_, _, v)| *v),
+    );
+    let mut table = base.table.clone();
+    let base_origin = &base.origin;
     let described = || {
         let parts: Vec<String> = picks.iter().map(|(k, _, v)| format!("{k} = {v}")).collect();
         format!("cell {index} ({})", parts.join(", "))
     };
-    for (key, line, value) in &picks {
+    for (key, line, value) in picks.iter().filter(|(k, _, _)| *k != BASE_AXIS) {
         if let Err(prefix) = set_dotted(&mut table, key, (*value).clone()) {
             return Err(SweepError::invalid(
                 origin,

@@ -290,7 +290,7 @@ fn one_process_and_three_shards_merged_give_the_same_bytes() {
     let text = String::from_utf8(one).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert!(lines[0].starts_with(&format!(
-        "# shepherd-sweep/1 sweep={} cells=4 runs=3 comparison=policy",
+        "# shepherd-sweep/2 sweep={} cells=4 runs=3 comparison=policy",
         s.hash()
     )));
     assert!(lines[1].starts_with("cell,run,seed,policy,flock.n,goal.max_steps,steps,success,"));
