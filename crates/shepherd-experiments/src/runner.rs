@@ -6,11 +6,11 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::Serialize;
 use shepherd_flock::{
-    spawn_uniform, ChaCha8Rng, Goal, HerdingPolicy, NoRecorder, Recorder, RunOutcome, Setup,
-    Simulation, StrombomPolicy, Trajectory, UnswdstPolicy,
+    spawn_clusters, spawn_line, spawn_uniform, ChaCha8Rng, Goal, HerdingPolicy, NoRecorder,
+    Recorder, RunOutcome, Setup, Simulation, StrombomPolicy, Trajectory, UnswdstPolicy,
 };
 use shepherd_planning::{Navigated, Unswdst1Policy};
-use shepherd_scenario::{PolicyKind, Scenario};
+use shepherd_scenario::{PolicyKind, Scenario, SpawnPattern};
 
 /// RNG stream used to spawn the flock (the simulation's own streams are the others of
 /// [`shepherd_flock::streams`]).
@@ -101,8 +101,9 @@ pub(crate) fn make_policy(scenario: &Scenario) -> Result<BoxedPolicy, RunError> 
     }
 }
 
-/// The initial state of a run with `seed`: the flock spawned uniformly in the scenario's spawn
-/// rectangle (avoiding obstacles) from stream 3 of `seed`.
+/// The initial state of a run with `seed`: the flock spawned by the scenario's spawn pattern
+/// (`[flock] spawn`; by default uniformly in its spawn rectangle), avoiding obstacles, from
+/// stream 3 of `seed`.
 ///
 /// # Errors
 /// The flock cannot be spawned (the rectangle is covered by obstacles).
@@ -110,8 +111,25 @@ pub fn initial_setup(scenario: &Scenario, seed: u64) -> Result<Setup, RunError> 
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(STREAM_SPAWN);
     let f = &scenario.flock;
-    let sheep = spawn_uniform(f.n, f.spawn_min, f.spawn_max, &scenario.obstacles, &mut rng)
-        .map_err(|e| RunError::caused(scenario, 0, "cannot spawn the flock", e))?;
+    let obstacles = &scenario.obstacles;
+    let field = (scenario.field.min, scenario.field.max);
+    let sheep = match f.spawn {
+        SpawnPattern::Uniform => spawn_uniform(f.n, f.spawn_min, f.spawn_max, obstacles, &mut rng),
+        SpawnPattern::Clusters { count, radius } => spawn_clusters(
+            f.n,
+            count,
+            radius,
+            (f.spawn_min, f.spawn_max),
+            field,
+            obstacles,
+            &mut rng,
+        ),
+        SpawnPattern::Field => spawn_uniform(f.n, field.0, field.1, obstacles, &mut rng),
+        SpawnPattern::Line { from, to, jitter } => {
+            spawn_line(f.n, (from, to), jitter, field, obstacles, &mut rng)
+        }
+    }
+    .map_err(|e| RunError::caused(scenario, 0, "cannot spawn the flock", e))?;
     Ok(Setup {
         params: scenario.model.clone(),
         dogs: vec![scenario.dog_start_for(&sheep)],
@@ -380,6 +398,46 @@ mod tests {
             b.outcome.final_spread.to_bits()
         );
         assert_eq!(c.seed, run_seed(s.seed, 0));
+    }
+
+    #[test]
+    fn every_spawn_pattern_keeps_the_flock_in_the_field_out_of_obstacles_per_seed() {
+        let base = shepherd_scenario::builtin::table2("13 large")
+            .unwrap()
+            .with_n(60);
+        let patterns = [
+            SpawnPattern::Uniform,
+            SpawnPattern::Clusters {
+                count: 3,
+                radius: 8.0,
+            },
+            SpawnPattern::Field,
+            SpawnPattern::Line {
+                from: shepherd_flock::Vec2::new(60.0, 100.0),
+                to: shepherd_flock::Vec2::new(100.0, 60.0),
+                jitter: 4.0,
+            },
+        ];
+        for spawn in patterns {
+            let mut s = base.clone();
+            s.flock.spawn = spawn;
+            s.validate().unwrap();
+            for seed in 0..20 {
+                let a = initial_setup(&s, seed).unwrap();
+                assert_eq!(a.sheep.len(), 60);
+                assert!(a
+                    .sheep
+                    .iter()
+                    .all(|&p| s.field.contains(p) && !s.obstacles.iter().any(|o| o.contains(p))));
+                assert_eq!(a, initial_setup(&s, seed).unwrap(), "{spawn:?}");
+            }
+        }
+        // The default is today's spawner, draw for draw.
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        rng.set_stream(STREAM_SPAWN);
+        let f = base.flock;
+        let want = spawn_uniform(f.n, f.spawn_min, f.spawn_max, &base.obstacles, &mut rng).unwrap();
+        assert_eq!(initial_setup(&base, 5).unwrap().sheep, want);
     }
 
     #[test]

@@ -120,7 +120,8 @@ impl From<ParamsError> for SetupError {
     }
 }
 
-/// Why [`spawn_uniform`](crate::spawn_uniform) failed: an invalid rectangle, or too many draws
+/// Why a spawner ([`spawn_uniform`](crate::spawn_uniform), [`spawn_clusters`](crate::spawn_clusters),
+/// [`spawn_line`](crate::spawn_line)) failed: an invalid rectangle or pattern, or too many draws
 /// inside obstacles ([`placed`](Self::placed) says how far it got).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error(transparent)]
@@ -132,6 +133,8 @@ pub struct SpawnError {
 pub(crate) enum SpawnErrorKind {
     #[error("the spawn rectangle is invalid")]
     InvalidRectangle,
+    #[error("the spawn pattern is invalid: {0}")]
+    InvalidPattern(&'static str),
     #[error("could not place sheep {placed} outside the obstacles after {attempts} draws")]
     TooManyRejections { placed: usize, attempts: u64 },
 }
@@ -142,11 +145,11 @@ impl SpawnError {
     }
 
     /// Sheep placed before giving up, if too many draws fell inside obstacles (the rectangle is
-    /// (nearly) covered by them); `None` for an invalid rectangle.
+    /// (nearly) covered by them); `None` for an invalid rectangle or pattern.
     pub fn placed(&self) -> Option<usize> {
         match self.kind {
             SpawnErrorKind::TooManyRejections { placed, .. } => Some(placed),
-            SpawnErrorKind::InvalidRectangle => None,
+            SpawnErrorKind::InvalidRectangle | SpawnErrorKind::InvalidPattern(_) => None,
         }
     }
 }

@@ -50,6 +50,7 @@ mod policy;
 mod record;
 mod scene;
 mod simulation;
+mod spawn;
 mod vecmath;
 
 pub use authors::{soft_unit, KICK_SPEED, SOFT_UNIT_EPSILON};
@@ -69,6 +70,7 @@ pub use scene::{default_step_cap, spawn_uniform, AgentKind, Field, Goal, Setup, 
 pub use shepherd_geom::math::Vec2;
 pub use shepherd_geom::Circle;
 pub use simulation::{streams, Simulation};
+pub use spawn::{spawn_clusters, spawn_line};
 pub use vecmath::{random_unit, unit};
 
 /// The README's examples, compiled and run as doctests.

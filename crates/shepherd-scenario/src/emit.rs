@@ -1,6 +1,7 @@
 //! [`Scenario::to_toml_string`]: a scenario as a file that reads back to an equal scenario.
 
-use crate::schema::{FieldKind, PolicyKind, Scenario};
+use crate::schema::{FieldKind, FlockSpec, PolicyKind, Scenario};
+use crate::spawn::SpawnPattern;
 use serde::Serialize;
 use shepherd_flock::{ModelKind, ModelParams, SuccessCriterion, Vec2};
 use shepherd_planning::{NavigationConfig, Unswdst1Config};
@@ -45,11 +46,7 @@ impl Scenario {
                 criterion: self.goal.criterion,
                 max_steps: self.goal.max_steps,
             },
-            flock: OutFlock {
-                n: self.flock.n,
-                spawn_min: arr(self.flock.spawn_min),
-                spawn_max: arr(self.flock.spawn_max),
-            },
+            flock: out_flock(&self.flock),
             dog: match self.dog_offset_from_flock {
                 None => OutDog {
                     start: Some(arr(self.dog_start)),
@@ -119,11 +116,52 @@ struct OutGoal {
     max_steps: Option<u64>,
 }
 
+/// The uniform pattern writes no `spawn` key, so a file of before the patterns is written
+/// as it was.
 #[derive(Serialize)]
 struct OutFlock {
     n: usize,
     spawn_min: [f64; 2],
     spawn_max: [f64; 2],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spawn: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    clusters: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cluster_radius: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    line_from: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    line_to: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    line_jitter: Option<f64>,
+}
+
+fn out_flock(f: &FlockSpec) -> OutFlock {
+    let mut out = OutFlock {
+        n: f.n,
+        spawn_min: arr(f.spawn_min),
+        spawn_max: arr(f.spawn_max),
+        spawn: (f.spawn != SpawnPattern::Uniform).then(|| f.spawn.as_str()),
+        clusters: None,
+        cluster_radius: None,
+        line_from: None,
+        line_to: None,
+        line_jitter: None,
+    };
+    match f.spawn {
+        SpawnPattern::Uniform | SpawnPattern::Field => {}
+        SpawnPattern::Clusters { count, radius } => {
+            out.clusters = Some(count);
+            out.cluster_radius = Some(radius);
+        }
+        SpawnPattern::Line { from, to, jitter } => {
+            out.line_from = Some(arr(from));
+            out.line_to = Some(arr(to));
+            out.line_jitter = Some(jitter);
+        }
+    }
+    out
 }
 
 #[derive(Serialize)]

@@ -7,6 +7,7 @@ use crate::schema::{
     MAX_FILE_BYTES, MAX_OBSTACLES,
 };
 use crate::sections::{model_params, section_settings};
+use crate::spawn::{PatternKeys, PatternName};
 use crate::ScenarioError;
 use serde::Deserialize;
 use shepherd_flock::{Circle, ModelParams, SuccessCriterion, Vec2};
@@ -207,6 +208,12 @@ struct FileFlock {
     n: Spanned<i64>,
     spawn_min: Point,
     spawn_max: Point,
+    spawn: Option<Spanned<PatternName>>,
+    clusters: Option<Spanned<i64>>,
+    cluster_radius: Option<Spanned<f64>>,
+    line_from: Option<Point>,
+    line_to: Option<Point>,
+    line_jitter: Option<Spanned<f64>>,
 }
 
 /// `radius = 15.0` or `radius = "round_sqrt_n"`.
@@ -308,6 +315,27 @@ impl FileScenario {
         put("flock.spawn_min", flock.spawn_min.span());
         put("flock.spawn_max", flock.spawn_max.span());
         let n = count(text, origin, "flock.n", &flock.n, 1, "set n = 1 or more")? as usize;
+        let keys = PatternKeys {
+            spawn: flock.spawn.as_ref(),
+            clusters: flock.clusters.as_ref(),
+            cluster_radius: flock.cluster_radius.as_ref(),
+            line_from: flock.line_from.as_ref().map(|p| (v2(p), p.span())),
+            line_to: flock.line_to.as_ref().map(|p| (v2(p), p.span())),
+            line_jitter: flock.line_jitter.as_ref(),
+        };
+        for (key, span) in [
+            ("spawn", keys.spawn.map(Spanned::span)),
+            ("clusters", keys.clusters.map(Spanned::span)),
+            ("cluster_radius", keys.cluster_radius.map(Spanned::span)),
+            ("line_from", keys.line_from.clone().map(|p| p.1)),
+            ("line_to", keys.line_to.clone().map(|p| p.1)),
+            ("line_jitter", keys.line_jitter.map(Spanned::span)),
+        ] {
+            if let Some(span) = span {
+                put(&format!("flock.{key}"), span);
+            }
+        }
+        let spawn = keys.pattern(text, origin, v2(&flock.spawn_min), v2(&flock.spawn_max))?;
         let dog = self.dog.get_ref();
         let spawn_max = v2(&flock.spawn_max);
         let (dog_start, dog_offset_from_flock) = match (&dog.start, &dog.offset_from_flock) {
@@ -408,6 +436,7 @@ impl FileScenario {
                 n,
                 spawn_min: v2(&flock.spawn_min),
                 spawn_max: v2(&flock.spawn_max),
+                spawn,
             },
             dog_start,
             dog_offset_from_flock,

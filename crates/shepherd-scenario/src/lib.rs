@@ -25,6 +25,11 @@
 //! n = 10
 //! spawn_min = [250.0, 250.0]  # sheep are spawned uniformly in this rectangle
 //! spawn_max = [350.0, 350.0]
+//! spawn = "uniform"           # optional: "uniform" (default, the rectangle), "clusters"
+//!                             #  (clusters = 4, cluster_radius = 10.0: centres uniform in the
+//!                             #  rectangle), "field" (uniform over [field.min, field.max]) or
+//!                             #  "line" (line_from, line_to: evenly along it, moved by up to
+//!                             #  line_jitter = 0.0; default the rectangle's other diagonal)
 //!
 //! [dog]
 //! start = [400.0, 400.0]      # or, instead, offset_from_flock = [dx, dy]: the dog starts at
@@ -69,6 +74,7 @@ mod error;
 mod input;
 mod schema;
 mod sections;
+mod spawn;
 #[cfg(test)]
 mod tests;
 mod validate;
@@ -78,6 +84,7 @@ pub use schema::{
     FieldKind, FieldSpec, FlockSpec, GoalRadiusRule, GoalSpec, PolicyKind, Scenario, MAX_COORD,
     MAX_FILE_BYTES, MAX_OBSTACLES, MAX_RUNS, MAX_SEED, MAX_SHEEP, MAX_STEPS,
 };
+pub use spawn::{SpawnPattern, DEFAULT_CLUSTERS, DEFAULT_CLUSTER_RADIUS};
 pub use validate::Issue;
 
 /// The README's examples, compiled and run as doc tests.

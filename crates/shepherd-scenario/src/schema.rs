@@ -6,6 +6,8 @@ use shepherd_flock::{default_step_cap, Circle, ModelParams, SuccessCriterion, Ve
 use shepherd_planning::{FieldBounds, NavigationConfig, Unswdst1Config};
 use std::fmt;
 
+use crate::spawn::SpawnPattern;
+
 /// The largest flock a scenario may ask for: a step costs O(N²), so N = 10 000 already takes
 /// about a quarter of a second per step, and larger flocks would run for hours or exhaust
 /// memory rather than fail clearly.
@@ -116,7 +118,7 @@ impl GoalSpec {
     }
 }
 
-/// The flock: size and spawn rectangle.
+/// The flock: size, spawn rectangle and spawn pattern.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlockSpec {
     /// Number of sheep `N`.
@@ -125,6 +127,8 @@ pub struct FlockSpec {
     pub spawn_min: Vec2,
     /// Upper-right corner of the spawn rectangle.
     pub spawn_max: Vec2,
+    /// How the sheep are placed (default: uniform in the spawn rectangle).
+    pub spawn: SpawnPattern,
 }
 
 /// The herding policy of a scenario.

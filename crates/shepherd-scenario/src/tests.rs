@@ -308,6 +308,14 @@ mod props {
             population in proptest::option::of(4usize..100),
             kind in prop_oneof![Just(FieldKind::Open), Just(FieldKind::Paddock)],
             nav in proptest::option::of((any::<bool>(), any::<bool>(), 1u64..50, proptest::option::of(0.0f64..20.0))),
+            pattern in prop_oneof![
+                Just(SpawnPattern::Uniform),
+                Just(SpawnPattern::Field),
+                (1usize..10, 0.5f64..30.0).prop_map(|(count, radius)| SpawnPattern::Clusters { count, radius }),
+                // Clear of the obstacles (centres in [60, 90]², radii < 9).
+                (point(150.0, 199.0), point(150.0, 199.0), 0.0f64..5.0)
+                    .prop_map(|(from, to, jitter)| SpawnPattern::Line { from, to, jitter }),
+            ],
         ) -> Scenario {
             let mut model = ModelParams::default();
             if let Some(h) = inertia {
@@ -330,7 +338,7 @@ mod props {
                     criterion: if gcm { SuccessCriterion::Gcm } else { SuccessCriterion::AllSheep },
                     max_steps: cap,
                 },
-                flock: FlockSpec { n, spawn_min: spawn, spawn_max: spawn + Vec2::new(size.0, size.1) },
+                flock: FlockSpec { n, spawn_min: spawn, spawn_max: spawn + Vec2::new(size.0, size.1), spawn: pattern },
                 dog_start: dog,
                 dog_offset_from_flock: None,
                 obstacles: obstacles.into_iter().map(|(c, r)| Circle::new(c, r)).collect(),

@@ -223,7 +223,8 @@ impl Scenario {
         if let Some(off) = self.dog_offset_from_flock {
             finite_point("dog.offset_from_flock", off)?;
             // The start is (max sheep x, max sheep y) + offset, anywhere in this rectangle.
-            let (lo, hi) = (fl.spawn_min + off, fl.spawn_max + off);
+            let (emin, emax) = fl.spawn_extent(f);
+            let (lo, hi) = (emin + off, emax + off);
             if !(f.contains(lo) && f.contains(hi)) {
                 return Err(Issue::new(
                     "dog.offset_from_flock",
@@ -320,6 +321,7 @@ impl Scenario {
                 ));
             }
         }
+        self.check_spawn_pattern()?;
         self.check_spawn_room()?;
         if let Err(e) = self.model.validate() {
             return Err(Issue::new(
@@ -376,46 +378,6 @@ impl Scenario {
             });
         }
         Ok(())
-    }
-
-    /// The spawn region must be at least 1 % free of obstacles (on a 64 × 64 grid of points),
-    /// the same test for every run: the spawner draws uniformly and rejects points inside
-    /// obstacles, with a budget of 1000 tries per sheep, so a region almost covered would make
-    /// some runs fail to start, and `validate` would accept a file that `run` rejects.
-    fn check_spawn_room(&self) -> Result<(), Issue> {
-        const G: usize = 64;
-        let fl = &self.flock;
-        if self.obstacles.is_empty() {
-            return Ok(());
-        }
-        let mut covered_by = vec![0usize; self.obstacles.len()];
-        let mut free = 0;
-        for j in 0..G {
-            for i in 0..G {
-                let u = Vec2::new((i as f64 + 0.5) / G as f64, (j as f64 + 0.5) / G as f64);
-                let p = fl.spawn_min + (fl.spawn_max - fl.spawn_min) * u;
-                match self.obstacles.iter().position(|o| o.contains(p)) {
-                    Some(k) => covered_by[k] += 1,
-                    None => free += 1,
-                }
-            }
-        }
-        if free * 100 >= G * G {
-            return Ok(());
-        }
-        let worst = (0..covered_by.len())
-            .max_by_key(|&k| covered_by[k])
-            .unwrap_or(0);
-        Err(Issue::new(
-            format!("obstacles[{worst}].center"),
-            format!(
-                "obstacles cover {:.1} % of the spawn region {} (this one {:.1} %); at least 1 % must be free",
-                100.0 * (G * G - free) as f64 / (G * G) as f64,
-                rect(fl.spawn_min, fl.spawn_max),
-                100.0 * covered_by[worst] as f64 / (G * G) as f64
-            ),
-            "move or shrink the obstacle, or move the spawn region",
-        ))
     }
 }
 
