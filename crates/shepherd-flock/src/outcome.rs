@@ -52,7 +52,7 @@ impl ModeCounts {
 }
 
 /// The first agent whose position stopped being finite, and when (see
-/// [`Simulation::diverged`]). Validated parameters and positions keep every run finite; this is
+/// [`Simulation::diverged`](crate::Simulation::diverged)). Validated parameters and positions keep every run finite; this is
 /// the guard that turns a violation of that into a stop instead of a run of NaNs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Divergence {
@@ -78,7 +78,7 @@ impl std::fmt::Display for Divergence {
     }
 }
 
-/// The result of [`Simulation::run`].
+/// The result of [`Simulation::run`](crate::Simulation::run).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RunOutcome {
     /// Whether the goal's success criterion was met within the step cap.
