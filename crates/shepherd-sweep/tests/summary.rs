@@ -29,17 +29,17 @@ const CELLS: [(&str, u32, [u64; 6], [bool; 6]); 5] = {
     ]
 };
 
-const HEADER: &str = "cell,run,seed,policy,flock.n,steps,success,final_gcm_to_goal,sheep_in_goal,final_spread,final_gcm_x,final_gcm_y,collecting,driving,following_path,driving_path,idle,other,stopped";
+const HEADER: &str = "cell,run,seed,policy,flock.n,steps,success,final_gcm_to_goal,sheep_in_goal,final_spread,final_gcm_x,final_gcm_y,collecting,driving,following_path,driving_path,idle,other,stopped,disturbed,disturbed_following_path";
 
 fn runs_csv(comparison: bool) -> String {
     let mut s = format!(
-        "# shepherd-sweep/1 sweep=feedc0de cells=6 runs=6 seed=7{}\n{HEADER}\n",
+        "# shepherd-sweep/2 sweep=feedc0de cells=6 runs=6 seed=7{}\n{HEADER}\n",
         if comparison { " comparison=policy" } else { "" }
     );
     for (cell, (policy, n, steps, ok)) in CELLS.iter().enumerate() {
         for run in 0..6 {
             s += &format!(
-                "{cell},{run},{},{policy},{n},{},{},1.5,{n},2.5,3,4,1,2,0,0,0,0,0\n",
+                "{cell},{run},{},{policy},{n},{},{},1.5,{n},2.5,3,4,1,2,0,0,0,0,0,0,0\n",
                 1000 + run,
                 steps[run],
                 ok[run]

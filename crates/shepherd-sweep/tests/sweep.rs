@@ -290,7 +290,7 @@ fn one_process_and_three_shards_merged_give_the_same_bytes() {
     let text = String::from_utf8(one).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert!(lines[0].starts_with(&format!(
-        "# shepherd-sweep/1 sweep={} cells=4 runs=3 seed={} comparison=policy",
+        "# shepherd-sweep/2 sweep={} cells=4 runs=3 seed={} comparison=policy",
         s.hash(),
         s.seed()
     )));
