@@ -155,9 +155,10 @@ impl From<PathError> for ProblemError {
 }
 
 /// Why a plan failed: the problem could not be built, the DE settings are invalid, or the DE
-/// run failed (a sampler error on a malformed vector; not expected). The cause is `source()`
-/// and, typed, [`problem_error`](Self::problem_error), [`config_error`](Self::config_error) or
-/// [`solve_error`](Self::solve_error).
+/// run failed (a sampler error on a malformed vector; not expected), or, for the argmin
+/// optimisers ([`Optimizer`](crate::Optimizer)), an evaluation or argmin itself failed. The
+/// cause is `source()` and, typed, [`problem_error`](Self::problem_error),
+/// [`config_error`](Self::config_error) or [`solve_error`](Self::solve_error).
 #[derive(Debug, Error)]
 #[error(transparent)]
 pub struct PlanError {
@@ -174,6 +175,16 @@ pub(crate) enum PlanErrorKind {
     Solve(#[source] SolveError<PathError>),
     #[error("the best path could not be sampled")]
     Sample(#[source] PathError),
+    #[error("an evaluation of the optimiser failed")]
+    Evaluate(#[source] PathError),
+    #[error("the {name} run failed")]
+    Optimizer {
+        name: &'static str,
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
+    #[error("the evaluation budget population x (generations + 1) overflows")]
+    Budget,
 }
 
 impl PlanError {

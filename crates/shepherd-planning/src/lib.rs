@@ -34,6 +34,9 @@
 //! - [`plan`], and [`Stage1Scene`] / [`Stage2Scene`] (a stage's scene as named fields, built
 //!   once; `.plan(&config, seed)`): run the DE (population 30, 150 generations,
 //!   `D = 3` by default) and report the path, optionally with the exact optimum.
+//! - [`Optimizer`] (`PlannerConfig::optimizer`, scenario key `planner.optimizer`): the paper's
+//!   DE by default, or DE/rand/1, SHADE, or argmin's particle swarm or Nelder–Mead at the same
+//!   evaluation budget, for comparing optimisers (the paper's future work).
 //! - [`exact_shortest_path`]: the shortest collision-free path among circles (tangent
 //!   visibility graph + Dijkstra).
 //! - [`Unswdst1Policy`] (settings [`Unswdst1Config`]): the paper's two-stage framework,
@@ -48,6 +51,7 @@ mod exact;
 mod grid;
 mod initial;
 mod navigate;
+mod optimizer;
 mod planner;
 mod policy;
 mod problem;
@@ -60,6 +64,7 @@ pub use navigate::{
     route_step, routed_collecting_point, Navigated, NavigationConfig, NavigationStats, Navigator,
     RouteStep,
 };
+pub use optimizer::{penalised, Optimizer};
 pub use planner::{plan, ExactComparison, PlanReport, PlannerConfig, Stage1Scene, Stage2Scene};
 pub use policy::{
     place_driving_point, DrivingPointRule, PlanStage, PolicyPlan, ResolvedSettings, Stage1Pace,

@@ -3,14 +3,15 @@
 use crate::bounds::FieldBounds;
 use crate::error::{ExactError, PlanError, PlanErrorKind, ProblemError};
 use crate::exact::{exact_shortest_path, ExactPath};
+use crate::optimizer::{optimise, Optimizer};
 use crate::problem::{PathConfig, PathProblem};
-use shepherd_de::De;
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
 
 /// Settings of a plan: the paper's by default (population 30, 150 generations, `D = 3`,
 /// `P = 100`, current-to-pbest/1 with the success-history F/Cr memory — shepherd-de's
-/// defaults), no exact reference.
+/// defaults), no exact reference. Another [`Optimizer`] gets the same budget,
+/// `population × (generations + 1)` evaluations ([`Optimizer::budget`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlannerConfig {
     /// DE population size.
@@ -21,6 +22,8 @@ pub struct PlannerConfig {
     pub path: PathConfig,
     /// Also compute the exact optimum among the same circles (costs a visibility graph).
     pub exact: bool,
+    /// The optimiser (default: the paper's DE, [`Optimizer::De`]).
+    pub optimizer: Optimizer,
 }
 
 impl Default for PlannerConfig {
@@ -30,6 +33,7 @@ impl Default for PlannerConfig {
             generations: 150,
             path: PathConfig::default(),
             exact: false,
+            optimizer: Optimizer::De,
         }
     }
 }
@@ -46,7 +50,7 @@ pub struct ExactComparison {
 /// The outcome of a plan.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanReport {
-    /// The best DE way-points (`D` of them).
+    /// The best way-points (`D` of them) the optimiser found (the DE's, by default).
     pub waypoints: Vec<Vec2>,
     /// The sampled path (`P` points, start to target).
     pub samples: Vec<Vec2>,
@@ -54,9 +58,10 @@ pub struct PlanReport {
     pub length: f64,
     /// Violation of `samples` (0 when feasible).
     pub violation: f64,
-    /// Evaluations the DE used.
+    /// Evaluations the optimiser used ([`Optimizer::budget`] unless a DE stopping rule fired).
     pub evaluations: usize,
-    /// Generations the DE ran.
+    /// Generations the DE ran (particle swarm: its iterations; Nelder–Mead: the generations a
+    /// DE of this population runs with the same evaluations).
     pub generations: usize,
     /// The exact comparison, when requested (`Err` if the exact reference does not exist,
     /// e.g. the start lies inside a circle).
@@ -70,22 +75,24 @@ impl PlanReport {
     }
 }
 
-/// Runs the DE on `problem` with `seed` (same seed, same report, bit for bit).
+/// Runs the configured optimiser (the paper's DE by default) on `problem` with `seed` (same
+/// seed, same report, bit for bit).
 ///
 /// # Errors
-/// Invalid DE settings, or a failed run.
+/// Invalid DE settings (population and generations are checked by the DE's builder whatever
+/// the optimiser), or a failed run.
 pub fn plan(
     problem: &PathProblem,
     config: &PlannerConfig,
     seed: u64,
 ) -> Result<PlanReport, PlanError> {
-    let de = De::builder()
-        .population(config.population)
-        .max_generations(config.generations)
-        .build()?;
-    let solution = de
-        .solve(problem, seed)
-        .map_err(|e| PlanError::new(PlanErrorKind::Solve(e)))?;
+    let solution = optimise(
+        config.optimizer,
+        problem,
+        config.population,
+        config.generations,
+        seed,
+    )?;
     let samples = problem
         .sample(&solution.best)
         .map_err(|e| PlanError::new(PlanErrorKind::Sample(e)))?;
@@ -94,7 +101,7 @@ pub fn plan(
         .chunks_exact(2)
         .map(|w| Vec2::new(w[0], w[1]))
         .collect();
-    let length = solution.objective;
+    let length = solution.evaluation.objective;
     let exact = config.exact.then(|| {
         exact_shortest_path(
             problem.start(),
@@ -111,7 +118,7 @@ pub fn plan(
         waypoints,
         samples,
         length,
-        violation: solution.violation,
+        violation: solution.evaluation.violation,
         evaluations: solution.evaluations,
         generations: solution.generations,
         exact,

@@ -3,6 +3,7 @@
 use crate::error::{PolicyError, PolicyErrorKind};
 use crate::initial::InitialPaths;
 use crate::navigate::NavigationConfig;
+use crate::optimizer::Optimizer;
 use crate::planner::PlannerConfig;
 use crate::problem::{PathConfig, MAX_SAMPLES};
 use serde::{Deserialize, Serialize};
@@ -40,6 +41,12 @@ pub enum Stage1Pace {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Unswdst1Config {
+    /// The optimiser of every plan: `"de"` (default, the paper's), `"de-rand1"`, `"shade"`,
+    /// `"pso"` or `"nelder-mead"`, each with `population × (generations + 1)` evaluations
+    /// ([`Optimizer`]). For comparing optimisers (the paper's future work); not written back
+    /// when it is the default.
+    #[serde(skip_serializing_if = "Optimizer::is_default")]
+    pub optimizer: Optimizer,
     /// DE population size (30). Range `4..=10_000` ([`MAX_POPULATION`](Self::MAX_POPULATION));
     /// see also [`MAX_WORK`](Self::MAX_WORK).
     pub population: usize,
@@ -180,6 +187,7 @@ impl Default for Unswdst1Config {
     fn default() -> Self {
         let planner = PlannerConfig::default();
         Self {
+            optimizer: planner.optimizer,
             population: planner.population,
             generations: planner.generations,
             waypoints: planner.path.waypoints,
@@ -245,6 +253,7 @@ impl Unswdst1Config {
                 initial: self.initial_paths,
             },
             exact: false,
+            optimizer: self.optimizer,
         }
     }
 
