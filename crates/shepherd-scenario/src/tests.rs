@@ -434,3 +434,30 @@ fn a_table_with_a_key_changed_parses_and_its_errors_have_no_line() {
         "base.toml: flock.n: must be at least 1, got 0 (set n = 1 or more)"
     );
 }
+
+#[test]
+fn an_unknown_optimizer_names_the_field_and_the_choices_on_one_line() {
+    let text = format!("{GOOD}\n[planner]\noptimizer = \"cma-es\"\n");
+    let e = err(&text);
+    assert_eq!(e.field(), "planner.optimizer", "{e}");
+    assert_eq!(
+        e.line(),
+        Some(line_of(&text, text.find("optimizer =").unwrap()))
+    );
+    let s = e.to_string();
+    assert!(!s.contains('\n'), "{s}");
+    assert!(s.contains("unknown value \"cma-es\""), "{s}");
+    for name in ["de", "de-rand1", "shade", "pso", "nelder-mead"] {
+        assert!(s.contains(&format!("\"{name}\"")), "{s}");
+    }
+    // A valid name reads, and only a non-default one is written back.
+    let s = Scenario::from_toml_str(
+        &format!("{GOOD}\n[planner]\noptimizer = \"pso\"\n"),
+        "configs/x.toml",
+    )
+    .unwrap();
+    assert_eq!(s.planner.optimizer, shepherd_planning::Optimizer::ParticleSwarm);
+    assert!(s.to_toml_string().contains("optimizer = \"pso\""));
+    let s = Scenario::from_toml_str(GOOD, "configs/x.toml").unwrap();
+    assert!(!s.to_toml_string().contains("optimizer"));
+}
