@@ -62,9 +62,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     let budget = Optimizer::budget(s.planner.population, s.planner.generations);
                     // Every plan's report is one optimiser run: exactly the budget.
                     assert!(
-                        plans
-                            .iter()
-                            .all(|p| Some(p.report.evaluations) == budget),
+                        plans.iter().all(|p| Some(p.report.evaluations) == budget),
                         "{layout} {opt:?}: not the budget"
                     );
                     cell.ratios.sort_by(f64::total_cmp);

@@ -20,9 +20,7 @@ use argmin::solver::particleswarm::{Particle, ParticleSwarm};
 use rand_chacha_09::rand_core::{RngCore, SeedableRng};
 use rand_chacha_09::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use shepherd_de::{
-    feasibility_cmp, De, Evaluation, ParameterControl, Problem, Strategy, Weights,
-};
+use shepherd_de::{feasibility_cmp, De, Evaluation, ParameterControl, Problem, Strategy, Weights};
 use shepherd_geom::PathError;
 use std::cell::RefCell;
 use std::cmp::Ordering;
@@ -139,7 +137,9 @@ pub(crate) fn optimise(
             if let Some(e) = t.error {
                 return Err(PlanError::new(PlanErrorKind::Evaluate(e)));
             }
-            let (best, evaluation) = t.best.ok_or_else(|| PlanError::new(PlanErrorKind::Budget))?;
+            let (best, evaluation) = t
+                .best
+                .ok_or_else(|| PlanError::new(PlanErrorKind::Budget))?;
             return Ok(Outcome {
                 best,
                 evaluation,
@@ -355,7 +355,8 @@ fn particle_swarm(
             .collect();
         particles.push(Particle::new(x, cost, v));
     }
-    let solver = ParticleSwarm::new((f.lo.clone(), f.hi.clone()), population).with_rng_generator(rng);
+    let solver =
+        ParticleSwarm::new((f.lo.clone(), f.hi.clone()), population).with_rng_generator(rng);
     let run = Executor::new(Cost(f), solver)
         .configure(|s| s.population(particles).max_iters(generations as u64))
         .timer(false)
@@ -403,10 +404,12 @@ fn nelder_mead(f: &Budgeted<'_>, rng: &mut ChaCha8Rng) -> Result<(), PlanError> 
         f.tally.borrow_mut().grace = dim + 1;
         let solver = NelderMead::new(simplex)
             .with_sd_tolerance(1e-6)
-            .map_err(|e| PlanError::new(PlanErrorKind::Optimizer {
-                name: "Nelder-Mead",
-                source: e.into(),
-            }))?;
+            .map_err(|e| {
+                PlanError::new(PlanErrorKind::Optimizer {
+                    name: "Nelder-Mead",
+                    source: e.into(),
+                })
+            })?;
         let run = Executor::new(Cost(f), solver)
             .configure(|s| s.max_iters(f.budget as u64))
             .timer(false)

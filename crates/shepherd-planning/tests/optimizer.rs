@@ -89,7 +89,11 @@ fn the_default_is_the_papers_de_bit_for_bit() {
     let default = plan(&p, &PlannerConfig::default(), 3).unwrap();
     let de = plan(&p, &config(Optimizer::De), 3).unwrap();
     assert_eq!(default, de);
-    let direct = shepherd_de::De::builder().build().unwrap().solve(&p, 3).unwrap();
+    let direct = shepherd_de::De::builder()
+        .build()
+        .unwrap()
+        .solve(&p, 3)
+        .unwrap();
     assert_eq!(default.length.to_bits(), direct.objective.to_bits());
     assert_eq!(default.evaluations, direct.evaluations);
     assert_eq!(Optimizer::default(), Optimizer::De);
@@ -123,9 +127,17 @@ fn every_optimiser_is_feasible_and_near_the_optimum_on_an_easy_problem() {
         }
         ratios.sort_by(f64::total_cmp);
         println!("{opt:?}: {ratios:?}");
-        assert!(ratios.len() >= feasible_min, "{opt:?}: {} feasible", ratios.len());
+        assert!(
+            ratios.len() >= feasible_min,
+            "{opt:?}: {} feasible",
+            ratios.len()
+        );
         let median = ratios[ratios.len() / 2];
-        assert!(ratios[0] > 0.995, "{opt:?}: shorter than the optimum, {}", ratios[0]);
+        assert!(
+            ratios[0] > 0.995,
+            "{opt:?}: shorter than the optimum, {}",
+            ratios[0]
+        );
         assert!(median <= median_max, "{opt:?}: median {median}");
         let worst = ratios[ratios.len() - 1];
         assert!(worst <= worst_max, "{opt:?}: worst {worst}");
@@ -136,15 +148,30 @@ fn every_optimiser_is_feasible_and_near_the_optimum_on_an_easy_problem() {
 fn the_penalty_ranks_every_infeasible_point_after_every_feasible_one() {
     use shepherd_de::Evaluation;
     let big = 1e3 * 200.0 * 2f64.sqrt();
-    let feasible = Evaluation { objective: 1e5, violation: 0.0 };
-    let barely = Evaluation { objective: 1.0, violation: f64::MIN_POSITIVE };
-    let worse = Evaluation { objective: 1.0, violation: 2.0 };
+    let feasible = Evaluation {
+        objective: 1e5,
+        violation: 0.0,
+    };
+    let barely = Evaluation {
+        objective: 1.0,
+        violation: f64::MIN_POSITIVE,
+    };
+    let worse = Evaluation {
+        objective: 1.0,
+        violation: 2.0,
+    };
     assert!(penalised(&feasible, big) < penalised(&barely, big));
     assert!(penalised(&barely, big) < penalised(&worse, big));
-    let nan = Evaluation { objective: f64::NAN, violation: 0.0 };
-    assert_eq!(penalised(&nan, big), f64::MAX);
-    let negative = Evaluation { objective: 1.0, violation: -1.0 };
-    assert_eq!(penalised(&negative, big), f64::MAX);
+    let nan = Evaluation {
+        objective: f64::NAN,
+        violation: 0.0,
+    };
+    assert_eq!(penalised(&nan, big).to_bits(), f64::MAX.to_bits());
+    let negative = Evaluation {
+        objective: 1.0,
+        violation: -1.0,
+    };
+    assert_eq!(penalised(&negative, big).to_bits(), f64::MAX.to_bits());
 }
 
 #[test]

@@ -456,7 +456,10 @@ fn an_unknown_optimizer_names_the_field_and_the_choices_on_one_line() {
         "configs/x.toml",
     )
     .unwrap();
-    assert_eq!(s.planner.optimizer, shepherd_planning::Optimizer::ParticleSwarm);
+    assert_eq!(
+        s.planner.optimizer,
+        shepherd_planning::Optimizer::ParticleSwarm
+    );
     assert!(s.to_toml_string().contains("optimizer = \"pso\""));
     let s = Scenario::from_toml_str(GOOD, "configs/x.toml").unwrap();
     assert!(!s.to_toml_string().contains("optimizer"));
