@@ -1,4 +1,4 @@
-//! Every sweep file in `configs/studies/` (docs/studies.md) validates: the files
+//! Every sweep file in `configs/studies/` (docs/studies.md, docs/studies-optimizers.md) validates: the files
 //! `shepherd sweep configs/studies/NAME.toml` runs.
 
 use shepherd_sweep::Sweep;
@@ -17,5 +17,8 @@ fn every_study_file_validates() {
         }
     }
     names.sort();
-    assert_eq!(names, ["dispersed", "safety-radius", "waypoints"]);
+    assert_eq!(
+        names,
+        ["dispersed", "optimizers", "safety-radius", "waypoints"]
+    );
 }
