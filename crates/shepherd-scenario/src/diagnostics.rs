@@ -61,8 +61,8 @@ pub(crate) fn lookup_span(spans: &Spans, field: &str) -> Option<Range<usize>> {
     }
 }
 
-/// 1-based line of byte `offset` in `text`.
-pub(crate) fn line_of(text: &str, offset: usize) -> usize {
+/// 1-based line of byte `offset` in `text` (for a TOML span's start).
+pub fn line_of(text: &str, offset: usize) -> usize {
     let end = offset.min(text.len());
     text.as_bytes()[..end]
         .iter()
@@ -162,7 +162,7 @@ fn header_of(line: &str) -> Option<String> {
 
 /// The dotted path serde_path_to_error recorded (`obstacles[2].radius`), without the private
 /// keys through which `toml::Spanned` reads its value.
-pub(crate) fn dotted(path: &serde_path_to_error::Path) -> String {
+pub fn dotted(path: &serde_path_to_error::Path) -> String {
     use serde_path_to_error::Segment;
     let mut out = String::new();
     for seg in path.iter() {

@@ -5,7 +5,7 @@ use crate::expand::Dimension;
 use crate::SweepError;
 use serde::Deserialize;
 use shepherd_scenario::builtin::BUILTIN_CONFIGS;
-use shepherd_scenario::{Scenario, MAX_RUNS, MAX_SEED};
+use shepherd_scenario::{dotted, line_of, Scenario, MAX_RUNS, MAX_SEED};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
@@ -40,15 +40,6 @@ struct IntRange {
     step: Option<i64>,
 }
 
-/// 1-based line of byte `offset` in `text`.
-pub(crate) fn line_of(text: &str, offset: usize) -> usize {
-    let end = offset.min(text.len());
-    1 + text.as_bytes()[..end]
-        .iter()
-        .filter(|&&b| b == b'\n')
-        .count()
-}
-
 /// Reads a text file of at most [`MAX_SWEEP_FILE_BYTES`] (a sweep or a base scenario).
 pub(crate) fn read_text(path: &Path) -> Result<String, SweepError> {
     use std::io::Read as _;
@@ -77,26 +68,6 @@ pub(crate) fn read_text(path: &Path) -> Result<String, SweepError> {
             "save the file as UTF-8 text",
         )
     })
-}
-
-/// The dotted path serde_path_to_error recorded, without `toml::Spanned`'s private keys.
-fn dotted(path: &serde_path_to_error::Path) -> String {
-    use serde_path_to_error::Segment;
-    let mut out = String::new();
-    for seg in path.iter() {
-        match seg {
-            Segment::Map { key } if key.starts_with("$__serde_spanned_private") => {}
-            Segment::Map { key } | Segment::Enum { variant: key } => {
-                if !out.is_empty() {
-                    out.push('.');
-                }
-                out.push_str(key);
-            }
-            Segment::Seq { index } => out.push_str(&format!("[{index}]")),
-            Segment::Unknown => {}
-        }
-    }
-    out
 }
 
 /// Parses the text of a sweep file into its mirror.

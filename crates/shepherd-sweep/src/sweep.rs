@@ -3,11 +3,11 @@
 
 use crate::expand::{assignment, cell_count, set_dotted, Dimension};
 use crate::file::{
-    base_text, builtin_names, dimensions, line_of, parse_file, read_text, runs_and_seed, FileSweep,
+    base_text, builtin_names, dimensions, parse_file, read_text, runs_and_seed, FileSweep,
 };
 use crate::SweepError;
 use shepherd_experiments::run_seed;
-use shepherd_scenario::Scenario;
+use shepherd_scenario::{line_of, Scenario};
 use std::path::Path;
 
 /// The most cells a sweep may have.
