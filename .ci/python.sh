@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CI for the Python package (crates/shepherd-py, issue 11): a throw-away virtual environment,
-# maturin / numpy / gymnasium / pytest / mypy (stubtest checks the .pyi) from PyPI, the package
+# maturin / numpy / gymnasium / pettingzoo / pytest / mypy (stubtest checks the .pyi) from PyPI, the package
 # installed from the repository with
 # the README's command (`pip install ./crates/shepherd-py`), then pytest and the examples.
 # The bit-identity tests run the `shepherd` binary `cargo test --workspace` built
@@ -18,9 +18,9 @@ if ! python3 -m venv "$dir/venv" 2>/dev/null; then
 fi
 py=$dir/venv/bin/python
 # Within the major versions tested (2026-12-22: maturin 1.16, numpy 2.4, gymnasium 1.4,
-# pytest 9.2), so that a new major release on PyPI cannot break CI unannounced.
+# pettingzoo 1.28, pytest 9.2), so that a new major release on PyPI cannot break CI unannounced.
 "$py" -m pip install -q --disable-pip-version-check "maturin>=1.5,<2" "numpy>=1.21,<3" \
-  "gymnasium>=1.1,<2" "pytest>=7,<10" "mypy>=1,<3"
+  "gymnasium>=1.1,<2" "pettingzoo>=1.24,<2" "pytest>=7,<10" "mypy>=1,<3"
 t1=$(date +%s)
 "$py" -m pip install -q --disable-pip-version-check ./crates/shepherd-py
 t2=$(date +%s)

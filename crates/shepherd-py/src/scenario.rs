@@ -369,6 +369,36 @@ impl Scenario {
     fn dog_step(&self) -> f64 {
         self.inner.model.dog_step
     }
+    /// The number of dogs: the team's (`[[dogs]]` or `[team] size`), or 1.
+    #[getter]
+    fn dog_count(&self) -> usize {
+        self.inner.dog_count()
+    }
+    /// Each dog's own settings, a list of `dog_count` dicts with the keys `speed`,
+    /// `sensing_radius` and `role` (`"collect"`, `"drive"`) where the scenario sets them
+    /// (`[[dogs]]`); one empty dict for a one-dog scenario.
+    #[getter]
+    fn dog_profiles<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        let empty = || to_py(py, &toml::Value::Table(toml::map::Map::new()));
+        match &self.inner.team {
+            None => Ok(vec![empty()?]),
+            Some(t) => t
+                .config
+                .dogs
+                .iter()
+                .map(|p| {
+                    let v = toml::Value::try_from(p)
+                        .map_err(|e| PyValueError::new_err(format!("dogs: {e}")))?;
+                    to_py(py, &v)
+                })
+                .collect(),
+        }
+    }
+    /// The team's strategy (`"matching_arc"`, ...), or `None` without a `[team]`.
+    #[getter]
+    fn team_strategy(&self) -> Option<&'static str> {
+        self.inner.team.as_ref().map(|t| t.config.strategy.as_str())
+    }
 
     fn __repr__(&self) -> String {
         format!(

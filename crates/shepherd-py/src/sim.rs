@@ -20,13 +20,23 @@ pub(crate) const N_FEATURES: usize = 16;
 /// off is lost anyway), so that the observation space is bounded.
 pub(crate) const OBS_BOUND: f64 = 10.0;
 
-/// The caller's targets for this step, one per dog (NaN: stay).
-pub(crate) struct Targets<'a>(pub(crate) &'a [Vec2]);
+/// The caller's targets for this step, one per dog (NaN: stay), each dog moving at its own
+/// speed (a `[[dogs]]` entry's `speed`; `None`: the model's `δ_s`).
+pub(crate) struct Targets<'a> {
+    pub(crate) targets: &'a [Vec2],
+    pub(crate) speeds: &'a [Option<f64>],
+}
 
 impl HerdingPolicy for Targets<'_> {
     fn decide(&mut self, _w: &WorldView<'_>, dog: usize, _rng: &mut ChaCha8Rng) -> DogCommand {
-        match self.0.get(dog) {
-            Some(t) if t.is_finite() => DogCommand::go(*t, DogMode::Other(0)),
+        match self.targets.get(dog) {
+            Some(t) if t.is_finite() => {
+                let cmd = DogCommand::go(*t, DogMode::Other(0));
+                match self.speeds.get(dog).copied().flatten() {
+                    Some(speed) => cmd.with_step(speed),
+                    None => cmd,
+                }
+            }
             _ => DogCommand::stay(DogMode::Idle),
         }
     }
@@ -111,6 +121,9 @@ pub(crate) struct Run {
     pub(crate) sim: shepherd_flock::Simulation,
     /// In a mutex only to be `Sync` (a pyclass must be); always reached through `get_mut`.
     pub(crate) policy: Mutex<BoxedPolicy>,
+    /// Each dog's own step length (the team's `[[dogs]] speed`; `None`: `δ_s`), applied to
+    /// the caller's targets as the team strategies apply it.
+    pub(crate) speeds: Vec<Option<f64>>,
 }
 
 impl Run {
@@ -120,9 +133,14 @@ impl Run {
         let mut policy = make_policy(s).map_err(|e| chain(&e))?;
         policy.reset();
         let sim = shepherd_flock::Simulation::new(setup, seed).map_err(|e| chain(&e))?;
+        let speeds = match &s.team {
+            Some(t) => t.config.dogs.iter().map(|p| p.speed).collect(),
+            None => vec![None; sim.dogs().len()],
+        };
         Ok(Self {
             sim,
             policy: Mutex::new(policy),
+            speeds,
         })
     }
 
@@ -137,7 +155,10 @@ impl Run {
                 let policy = self.policy.get_mut().unwrap_or_else(|e| e.into_inner());
                 self.sim.step(policy)
             }
-            Some(t) => self.sim.step(&mut Targets(t)),
+            Some(t) => self.sim.step(&mut Targets {
+                targets: t,
+                speeds: &self.speeds,
+            }),
         }
     }
 
@@ -186,10 +207,24 @@ pub(crate) fn scale(s: &shepherd_scenario::Scenario) -> f64 {
 /// divided by the field's larger side `L`; with `raw`, then every sheep's position relative to
 /// the goal centre, divided by `L` (2N more).
 pub(crate) fn features(run: &Run, scale: f64, raw: bool, out: &mut Vec<f32>) {
+    dog_features(run, 0, scale, raw, false, out);
+}
+
+/// The observation of dog `d` (documented in `shepherd.pettingzoo`): the 16 numbers of
+/// [`features`] seen from dog `d`; with `others`, then every other dog's position relative to
+/// dog `d` in dog order (2(M − 1) more); with `raw`, then the sheep as in [`features`].
+pub(crate) fn dog_features(
+    run: &Run,
+    d: usize,
+    scale: f64,
+    raw: bool,
+    others: bool,
+    out: &mut Vec<f32>,
+) {
     let sim = &run.sim;
     let goal = sim.goal().region;
     let g = sim.gcm();
-    let dog = sim.dogs().first().copied().unwrap_or(g);
+    let dog = sim.dogs().get(d).copied().unwrap_or(g);
     let sheep = sim.sheep();
     let far = sheep
         .iter()
@@ -205,7 +240,7 @@ pub(crate) fn features(run: &Run, scale: f64, raw: bool, out: &mut Vec<f32>) {
         None => (Vec2::ZERO, scale),
     };
     let cap = sim.goal().max_steps.max(1) as f64;
-    let stopped = sim.dogs_stopped().first().copied().unwrap_or(false);
+    let stopped = sim.dogs_stopped().get(d).copied().unwrap_or(false);
     let v = [
         (g.x - goal.center.x) / scale,
         (g.y - goal.center.y) / scale,
@@ -226,6 +261,14 @@ pub(crate) fn features(run: &Run, scale: f64, raw: bool, out: &mut Vec<f32>) {
     ];
     let clip = |x: f64| x.clamp(-OBS_BOUND, OBS_BOUND) as f32;
     out.extend(v.iter().map(|&x| clip(x)));
+    if others {
+        for (k, o) in sim.dogs().iter().enumerate() {
+            if k != d {
+                out.push(clip((o.x - dog.x) / scale));
+                out.push(clip((o.y - dog.y) / scale));
+            }
+        }
+    }
     if raw {
         for s in sheep {
             out.push(clip((s.x - goal.center.x) / scale));
@@ -309,7 +352,7 @@ impl Simulation {
 
     /// One step with the dog (dog 0) moved by an environment action (`action_type`:
     /// "heading", "target" or "discrete"; see `shepherd.env`): the mapping the environments
-    /// use, in Rust. Returns whether the run is over.
+    /// use, in Rust. The other dogs stay. Returns whether the run is over.
     #[pyo3(signature = (action, action_type="heading"))]
     fn step_action(&mut self, action: &Bound<'_, PyAny>, action_type: &str) -> PyResult<bool> {
         let kind = ActionKind::parse(action_type)?;
@@ -329,6 +372,50 @@ impl Simulation {
             .map_err(PyValueError::new_err)?;
         let mut targets = vec![Vec2::NAN; self.run.sim.dogs().len()];
         targets[0] = t;
+        self.run.step(Some(&targets));
+        Ok(self.run.done())
+    }
+
+    /// One step with every dog moved by its own environment action: `actions` of shape
+    /// `(M, 2)` (`"heading"`, `"target"`), or `(M,)` (`"discrete"`), row `k` for dog `k`, each
+    /// mapped as `step_action` maps dog 0's. Returns whether the run is over.
+    #[pyo3(signature = (actions, action_type="heading"))]
+    fn step_actions(&mut self, actions: &Bound<'_, PyAny>, action_type: &str) -> PyResult<bool> {
+        let kind = ActionKind::parse(action_type)?;
+        let m = self.run.sim.dogs().len();
+        let w = kind.width();
+        let a = crate::convert::as_f64(actions)?;
+        let a = a.as_array();
+        let ok = match a.shape() {
+            [mm] => *mm == m && w == 1,
+            [mm, ww] => *mm == m && *ww == w,
+            _ => false,
+        };
+        if !ok {
+            let want = if w == 1 {
+                format!("({m},)")
+            } else {
+                format!("({m}, 2)")
+            };
+            return Err(PyValueError::new_err(format!(
+                "actions: expected shape {want} for action_type {action_type:?}, got {:?}",
+                a.shape()
+            )));
+        }
+        let flat: Vec<f64> = a.iter().copied().collect();
+        if flat.iter().any(|x| !x.is_finite()) {
+            return Err(PyValueError::new_err("actions: every value must be finite"));
+        }
+        let (lo, hi) = (self.scenario.field.min, self.scenario.field.max);
+        let targets = flat
+            .chunks_exact(w)
+            .zip(self.run.sim.dogs())
+            .enumerate()
+            .map(|(k, (act, &dog))| {
+                kind.target(act, dog, lo, hi)
+                    .map_err(|e| PyValueError::new_err(format!("actions[{k}]: {e}")))
+            })
+            .collect::<PyResult<Vec<_>>>()?;
         self.run.step(Some(&targets));
         Ok(self.run.done())
     }
@@ -388,6 +475,34 @@ impl Simulation {
         let mut out = Vec::with_capacity(N_FEATURES);
         features(&self.run, scale(&self.scenario), raw, &mut out);
         PyArray1::from_vec(py, out)
+    }
+
+    /// Every dog's observation (see `shepherd.pettingzoo`), float32 `(M, F)`: row `k` is
+    /// `features()` seen from dog `k` (16 numbers), then the other dogs' positions relative to
+    /// dog `k` in dog order (2(M − 1)), then with `raw=True` every sheep's (2N). With one dog,
+    /// row 0 is `features(raw)`.
+    #[pyo3(signature = (raw=false))]
+    fn agent_features<'py>(
+        &self,
+        py: Python<'py>,
+        raw: bool,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let m = self.run.sim.dogs().len();
+        let width = N_FEATURES + 2 * m.saturating_sub(1) + if raw { 2 * self.run.sim.sheep().len() } else { 0 };
+        let mut out = Vec::with_capacity(m * width);
+        let sc = scale(&self.scenario);
+        for d in 0..m {
+            dog_features(&self.run, d, sc, raw, true, &mut out);
+        }
+        crate::convert::array2(py, out, m, width)
+    }
+
+    /// Each dog's speed, its step length (a `[[dogs]]` entry's `speed`, else the model's
+    /// `δ_s`).
+    #[getter]
+    fn dog_speeds(&self) -> Vec<f64> {
+        let ds = self.scenario.model.dog_step;
+        self.run.speeds.iter().map(|s| s.unwrap_or(ds)).collect()
     }
 
     /// Sheep positions, float64 `(N, 2)` (a copy).

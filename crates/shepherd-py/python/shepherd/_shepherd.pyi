@@ -80,6 +80,13 @@ class Scenario:
         """The model's parameters with defaults filled in (``sheep_sheep_range`` is r_a, ...)."""
     @property
     def dog_step(self) -> float: ...
+    @property
+    def dog_count(self) -> int: ...
+    @property
+    def dog_profiles(self) -> List[Dict[str, Any]]:
+        """One dict per dog: ``speed``, ``sensing_radius``, ``role`` where set."""
+    @property
+    def team_strategy(self) -> Optional[str]: ...
 
 @final
 class Plan:
@@ -117,9 +124,16 @@ class Simulation:
         Returns whether the run is over."""
     def step_action(self, action: _ArrayLike, action_type: str = "heading") -> bool:
         """One step with dog 0 moved by an environment action (see ``shepherd.env``)."""
+    def step_actions(self, actions: _ArrayLike, action_type: str = "heading") -> bool:
+        """One step with dog k moved by row k of ``actions`` (``(M, 2)``, or ``(M,)``
+        discrete)."""
     def run(self, record: bool = False) -> Dict[str, Any]: ...
     def plan(self, stage: int, seed: int = 0) -> Plan: ...
     def features(self, raw: bool = False) -> npt.NDArray[np.float32]: ...
+    def agent_features(self, raw: bool = False) -> npt.NDArray[np.float32]:
+        """``(M, 16 + 2(M - 1))`` (``+ 2N`` with ``raw``): each dog's observation."""
+    @property
+    def dog_speeds(self) -> List[float]: ...
     @property
     def sheep(self) -> _F64: ...
     @property
