@@ -101,6 +101,7 @@ def test_each_dog_follows_its_own_action_at_its_own_speed():
     # Dog k heads along +x, -x, +y, -y: each moves mostly that way.
     dirs = {"dog_0": [1, 0], "dog_1": [-1, 0], "dog_2": [0, 1], "dog_3": [0, -1]}
     env.step({a: np.array(d, dtype=np.float32) for a, d in dirs.items()})
+    assert not any(env.sim.dogs_stopped)  # no sheep near enough for the stop rule
     moved = env.sim.dogs - before
     for k, (a, d) in enumerate(dirs.items()):
         along = moved[k] @ np.array(d, dtype=float)
@@ -233,6 +234,7 @@ def test_pinned_roles_are_reported_not_enforced():
     before = env.sim.dogs[3].copy()
     for _ in range(5):
         env.step({a: np.array([-1.0, -1.0], dtype=np.float32) for a in env.agents})
+        assert not env.sim.dogs_stopped[3]
     assert np.all(env.sim.dogs[3] < before - 3.0)
 
 
@@ -325,3 +327,20 @@ def test_parallel_env_constructor_and_docstrings():
                 if not (getattr(member, "__doc__", None) or "").strip():
                     missing.append(f"{name}.{m}")
     assert not missing, missing
+
+
+def test_caller_targets_move_each_dog_at_its_own_speed():
+    # Simulation.step(targets), the path every caller target takes: dog 2's [[dogs]] speed
+    # is 2.0, the others walk delta_s = 1.5 (the dog's noise turns its step, not lengthens it).
+    sim = shepherd.Simulation(shepherd.Scenario.from_file(TEAM, overrides={"flock.n": 5}), seed=3)
+    before = sim.dogs
+    sim.step(before + np.array([-100.0, -100.0]))
+    assert not any(sim.dogs_stopped)
+    np.testing.assert_allclose(np.linalg.norm(sim.dogs - before, axis=1), [1.5, 1.5, 2.0, 1.5], rtol=1e-9)
+    # A one-dog scenario: delta_s, as before.
+    one = shepherd.Simulation(shepherd.Scenario.builtin("table1", overrides={"flock.n": 5}), seed=3)
+    delta_s = shepherd.Scenario.builtin("table1").dog_step
+    assert one.dog_speeds == [delta_s]
+    b = one.dogs
+    one.step(b + np.array([100.0, 0.0]))
+    np.testing.assert_allclose(np.linalg.norm(one.dogs - b), delta_s, rtol=1e-9)
