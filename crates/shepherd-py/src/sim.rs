@@ -488,7 +488,13 @@ impl Simulation {
         raw: bool,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
         let m = self.run.sim.dogs().len();
-        let width = N_FEATURES + 2 * m.saturating_sub(1) + if raw { 2 * self.run.sim.sheep().len() } else { 0 };
+        let width = N_FEATURES
+            + 2 * m.saturating_sub(1)
+            + if raw {
+                2 * self.run.sim.sheep().len()
+            } else {
+                0
+            };
         let mut out = Vec::with_capacity(m * width);
         let sc = scale(&self.scenario);
         for d in 0..m {
