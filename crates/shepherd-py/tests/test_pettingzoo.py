@@ -344,3 +344,16 @@ def test_caller_targets_move_each_dog_at_its_own_speed():
     b = one.dogs
     one.step(b + np.array([100.0, 0.0]))
     np.testing.assert_allclose(np.linalg.norm(one.dogs - b), delta_s, rtol=1e-9)
+
+
+def test_pettingzoo_seed_test_and_the_aec_api_test_pass():
+    from pettingzoo.test import api_test, parallel_seed_test
+    from pettingzoo.utils.conversions import parallel_to_aec
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        # Two envs reset with the same seed and driven by equally seeded action spaces agree
+        # at every step (observations, rewards, ends, infos).
+        parallel_seed_test(lambda: _team(max_steps=150), num_cycles=200)
+        # PettingZoo's own conversion to its turn-based API passes its (stricter) AEC test.
+        api_test(parallel_to_aec(_team(action_type="discrete", max_steps=150)), num_cycles=200)

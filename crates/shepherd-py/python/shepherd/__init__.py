@@ -19,6 +19,8 @@ Contents:
 - :func:`minimize` -- the self-adaptive DE on a Python function, shaped like
   ``scipy.optimize.differential_evolution``.
 - :mod:`shepherd.env` -- Gymnasium environments (needs ``gymnasium``).
+- :mod:`shepherd.pettingzoo` -- a PettingZoo ``ParallelEnv``, one agent per dog (needs
+  ``pettingzoo``).
 """
 
 from __future__ import annotations
