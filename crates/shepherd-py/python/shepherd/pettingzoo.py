@@ -76,7 +76,7 @@ class HerdingParallelEnv(ParallelEnv):
     :class:`shepherd.env.HerdingEnv` does.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "name": "shepherd_herding_v0", "is_parallelizable": True}
+    metadata = {"render_modes": ["rgb_array"], "name": "shepherd_herding_v0"}
 
     def __init__(
         self,
