@@ -10,7 +10,9 @@
 //! taken as 0 (the competition's rule): best, worst, median, mean, std.
 //!
 //! `variant` is one of `jso` (default), `lshade`, `shade`, `paper`, each optionally followed by
-//! `-eps` (the ε-constrained method with its defaults) or `-eps:θ,cp,tc`. A fourth argument
+//! `-eps` (the ε-constrained method with its defaults) or `-eps:θ,cp,tc`, and by `-g` (the
+//! gradient repair, `GradientRepair::standard()`) or `-g:rate,iterations`; `-epsg` is
+//! `-eps-g` (εDEg's combination, e.g. `jso-epsg`). A fourth argument
 //! `2006 variant runs 6,13` restricts the problems. Runs use seeds 1…runs, one thread.
 #![allow(clippy::print_stdout, clippy::cast_precision_loss)]
 
@@ -19,28 +21,41 @@ mod cec2006;
 #[path = "../suites/cec2017.rs"]
 mod cec2017;
 
-use shepherd_de::{ConstraintHandling, De, ParameterControl, Problem, Strategy};
+use shepherd_de::{ConstraintHandling, De, GradientRepair, ParameterControl, Problem, Strategy};
 
 fn config(variant: &str, evaluations: usize) -> De {
     let b = De::builder().max_evaluations(evaluations);
-    // `name-eps` or `name-eps:theta,cp,tc` selects the ε-constrained method.
-    let (name, eps) = match variant.split_once("-eps") {
-        Some((n, rest)) => {
-            let eps = match rest.strip_prefix(':') {
-                Some(p) => {
-                    let v: Vec<f64> = p.split(',').map(|x| x.parse().expect("number")).collect();
-                    ConstraintHandling::Epsilon {
-                        theta: v[0],
-                        cp: v[1],
-                        tc: v[2],
-                    }
-                }
-                None => ConstraintHandling::epsilon(),
-            };
-            (n, Some(eps))
+    // `name[-eps[:θ,cp,tc]][-g[:rate,iterations]]`, and `name-epsg` for `name-eps-g`.
+    let variant = variant.replace("-epsg", "-eps-g");
+    let mut parts = variant.split('-');
+    let name = parts.next().expect("a variant name");
+    let numbers =
+        |p: &str| -> Vec<f64> { p.split(',').map(|x| x.parse().expect("number")).collect() };
+    let (mut eps, mut repair) = (None, None);
+    for flag in parts {
+        let (flag, params) = match flag.split_once(':') {
+            Some((f, p)) => (f, Some(numbers(p))),
+            None => (flag, None),
+        };
+        match (flag, params) {
+            ("eps", None) => eps = Some(ConstraintHandling::epsilon()),
+            ("eps", Some(v)) => {
+                eps = Some(ConstraintHandling::Epsilon {
+                    theta: v[0],
+                    cp: v[1],
+                    tc: v[2],
+                });
+            }
+            ("g", None) => repair = Some(GradientRepair::standard()),
+            ("g", Some(v)) => {
+                repair = Some(GradientRepair {
+                    rate: v[0],
+                    iterations: v[1] as usize,
+                });
+            }
+            (other, _) => panic!("unknown option -{other}"),
         }
-        None => (variant, None),
-    };
+    }
     let b = match name {
         "jso" => b.jso(),
         "lshade" => b.lshade(),
@@ -53,6 +68,10 @@ fn config(variant: &str, evaluations: usize) -> De {
     };
     let b = match eps {
         Some(h) => b.constraint_handling(h),
+        None => b,
+    };
+    let b = match repair {
+        Some(r) => b.gradient_repair(r),
         None => b,
     };
     b.build().expect("valid settings")
@@ -86,6 +105,7 @@ fn run_2006(variant: &str, runs: u64, only: Option<&str>) {
     println!("| problem | f* | best | median | worst | mean | std | feasible | success (≤ 1e-4) |");
     println!("|---|---|---|---|---|---|---|---|---|");
     let (mut all_feasible, mut solved, mut solved_once) = (0, 0, 0);
+    let mut notes = Vec::new();
     let ids: Vec<usize> = match only {
         Some(list) => list
             .split(',')
@@ -97,8 +117,12 @@ fn run_2006(variant: &str, runs: u64, only: Option<&str>) {
         let g = cec2006::G(id);
         let mut errors = Vec::new();
         let (mut feasible, mut success) = (0, 0);
+        let mut violations = Vec::new();
         for seed in 1..=runs {
             let s = de.solve(&g, seed).expect("infallible");
+            if !s.is_feasible() {
+                violations.push(s.violation);
+            }
             let e = s.objective - g.optimum();
             if s.is_feasible() {
                 feasible += 1;
@@ -109,6 +133,16 @@ fn run_2006(variant: &str, runs: u64, only: Option<&str>) {
             errors.push(if s.is_feasible() { e } else { f64::INFINITY });
         }
         let st = stats(&mut errors);
+        if !violations.is_empty() {
+            let v = stats(&mut violations);
+            notes.push(format!(
+                "g{id:02}: {} infeasible runs, violation of their best: min {:.3e}, median {:.3e}, max {:.3e}",
+                violations.len(),
+                v.best,
+                v.median,
+                v.worst
+            ));
+        }
         if feasible == runs {
             all_feasible += 1;
         }
@@ -132,6 +166,9 @@ fn run_2006(variant: &str, runs: u64, only: Option<&str>) {
         "\nfeasible in every run: {all_feasible}/24; within 1e-4 of f* in every run: {solved}/24, \
          in at least one run: {solved_once}/24 (errors of infeasible runs shown as inf)"
     );
+    for n in notes {
+        println!("{n}");
+    }
 }
 
 fn run_2017(d: usize, variant: &str, runs: u64, functions: &[usize]) {

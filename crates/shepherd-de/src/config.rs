@@ -1,7 +1,7 @@
 //! Settings and their builder.
 
 use crate::error::{ConfigError, ConfigErrorKind as K};
-use crate::{ConstraintHandling, ParameterControl, Strategy, Variant};
+use crate::{ConstraintHandling, GradientRepair, ParameterControl, Strategy, Variant};
 
 /// A validated differential-evolution configuration; run it with [`De::solve`].
 ///
@@ -87,6 +87,7 @@ pub struct De {
     pub(crate) population_set: bool,
     pub(crate) variant: Variant,
     pub(crate) constraints: ConstraintHandling,
+    pub(crate) repair: Option<GradientRepair>,
     pub(crate) max_generations: Option<usize>,
     pub(crate) max_evaluations: Option<usize>,
     pub(crate) target: Option<f64>,
@@ -143,6 +144,7 @@ impl De {
                 population_set: false,
                 variant: Variant::Standard,
                 constraints: ConstraintHandling::FeasibilityRules,
+                repair: None,
                 max_generations: Some(Self::DEFAULT_GENERATIONS),
                 max_evaluations: None,
                 target: None,
@@ -169,6 +171,11 @@ impl De {
     /// How constraints take part in selection.
     pub fn constraint_handling(&self) -> ConstraintHandling {
         self.constraints
+    }
+
+    /// The gradient-based repair of infeasible trials, if on.
+    pub fn gradient_repair(&self) -> Option<GradientRepair> {
+        self.repair
     }
 
     /// Generation limit, if any.
@@ -248,6 +255,16 @@ impl DeBuilder {
     /// [`ConstraintHandling::epsilon`] for Takahama & Sakai's ε-constrained method).
     pub fn constraint_handling(mut self, handling: ConstraintHandling) -> Self {
         self.config.constraints = handling;
+        self
+    }
+
+    /// Repairs infeasible trials by Newton steps on their violated constraints (Takahama &
+    /// Sakai's gradient-based mutation, [`GradientRepair`]; default: off). Needs a problem that
+    /// implements [`Problem::constraint_values`](crate::Problem::constraint_values); on any
+    /// other the run is unchanged. Its evaluations count against the budget. `rate` must be in
+    /// (0, 1] and `iterations` in `1..=`[`GradientRepair::MAX_ITERATIONS`].
+    pub fn gradient_repair(mut self, repair: GradientRepair) -> Self {
+        self.config.repair = Some(repair);
         self
     }
 
@@ -351,6 +368,14 @@ impl DeBuilder {
             }
             if !(tc > 0.0 && tc <= 1.0) {
                 return err(K::Epsilon("tc", tc));
+            }
+        }
+        if let Some(r) = c.repair {
+            if !(r.rate > 0.0 && r.rate <= 1.0) {
+                return err(K::Repair("rate", r.rate));
+            }
+            if !(1..=GradientRepair::MAX_ITERATIONS).contains(&r.iterations) {
+                return err(K::Repair("iterations", r.iterations as f64));
             }
         }
         if let Some(max) = c.max_evaluations {

@@ -54,6 +54,7 @@ pub(crate) enum ConfigErrorKind {
     },
     VariantNeedsEvaluations,
     Epsilon(&'static str, f64),
+    Repair(&'static str, f64),
 }
 
 impl ConfigError {
@@ -65,7 +66,8 @@ impl ConfigError {
     /// `"population"`, `"max_generations"`, `"max_evaluations"`, `"stagnation"`, `"target"`,
     /// `"p"` (the strategy's p-best fraction), `"f"`, `"cr"`, `"memory_size"` (the control's),
     /// `"dimension"`, `"bounds"`, `"kind"` (a variable's [`VariableKind`](crate::VariableKind)),
-    /// `"theta"`, `"cp"`, `"tc"` (the ε-constrained method's).
+    /// `"theta"`, `"cp"`, `"tc"` (the ε-constrained method's), `"rate"`, `"iterations"` (the
+    /// gradient repair's).
     ///
     /// L-SHADE and jSO without `max_evaluations` (their schedules need it) are
     /// `"max_evaluations"`.
@@ -90,7 +92,7 @@ impl ConfigError {
             K::Bounds { .. } => "bounds",
             K::Kind { .. } => "kind",
             K::VariantNeedsEvaluations => "max_evaluations",
-            K::Epsilon(name, _) => name,
+            K::Epsilon(name, _) | K::Repair(name, _) => name,
         }
     }
 }
@@ -160,6 +162,12 @@ impl fmt::Display for ConfigError {
                 f,
                 "the ε-constrained setting {name} is out of range, got {v} (theta ∈ [0, 1], \
                  cp > 0 finite, tc ∈ (0, 1])"
+            ),
+            K::Repair(name, v) => write!(
+                f,
+                "the gradient repair's {name} is out of range, got {v} (rate ∈ (0, 1], \
+                 iterations ∈ 1..={})",
+                crate::GradientRepair::MAX_ITERATIONS
             ),
         }
     }

@@ -62,6 +62,13 @@ pub(crate) fn grids(
     Ok(out)
 }
 
+impl Grid {
+    /// The dimension this grid belongs to.
+    pub(crate) fn index(&self) -> usize {
+        self.j
+    }
+}
+
 /// Rounds every non-continuous component of `x` onto its grid.
 #[inline]
 pub(crate) fn snap(x: &mut [f64], grids: &[Grid]) {

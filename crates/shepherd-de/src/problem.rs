@@ -69,6 +69,33 @@ impl Evaluation {
     }
 }
 
+/// The individual constraint values of one candidate, for the gradient-based repair
+/// ([`Problem::constraint_values`], [`GradientRepair`](crate::GradientRepair)).
+///
+/// `inequalities` holds each gᵢ(x) (the constraint is gᵢ(x) ≤ 0), `equalities` each hⱼ(x) (the
+/// constraint is hⱼ(x) = 0, held within `equality_tolerance`), signed and unscaled as the
+/// problem defines them. The repair clears both vectors before each call and keeps their
+/// allocation, so a problem only pushes; it reads `equality_tolerance` after the call (the
+/// problem sets it; it starts at 0).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ConstraintValues {
+    /// gᵢ(x), i = 1…m: the constraint holds when gᵢ(x) ≤ 0.
+    pub inequalities: Vec<f64>,
+    /// hⱼ(x), j = 1…p: the constraint holds when |hⱼ(x)| ≤ `equality_tolerance`.
+    pub equalities: Vec<f64>,
+    /// The tolerance of the equalities (≥ 0; e.g. 10⁻⁴ on CEC 2006).
+    pub equality_tolerance: f64,
+}
+
+impl ConstraintValues {
+    /// Empties both vectors (keeping their allocation) and resets the tolerance to 0.
+    pub fn clear(&mut self) {
+        self.inequalities.clear();
+        self.equalities.clear();
+        self.equality_tolerance = 0.0;
+    }
+}
+
 /// The kind of one decision variable ([`Problem::kind`]).
 ///
 /// ```
@@ -194,6 +221,27 @@ pub trait Problem {
     /// line, the last run's best), not to fix the answer: the DE can still move every member.
     fn initial_guess(&self, _k: usize, _x: &mut [f64]) -> bool {
         false
+    }
+
+    /// Writes the individual constraint values of `x` into `out` (already cleared) and returns
+    /// `Some(Ok(()))`, or returns `None` when the problem does not expose them (the default).
+    ///
+    /// Only the opt-in gradient-based repair ([`GradientRepair`](crate::GradientRepair)) calls
+    /// it: it takes Newton steps on the violated constraints with a Jacobian by finite
+    /// differences. **Each call counts as one evaluation** against the run's budget (the
+    /// constraints are usually the expensive part, and CEC 2006 counts any evaluation of the
+    /// problem as one). The values must be consistent with [`Problem::evaluate`]'s violation:
+    /// `x` is feasible exactly when every gᵢ ≤ 0 and every |hⱼ| ≤ `equality_tolerance`. A run
+    /// calls it once at the start to learn whether the problem provides the values; if it
+    /// returns `None` the repair is off for the run, which is then bit-identical to a run without
+    /// it.
+    fn constraint_values(
+        &self,
+        x: &[f64],
+        out: &mut ConstraintValues,
+    ) -> Option<Result<(), Self::Error>> {
+        let _ = (x, out);
+        None
     }
 
     /// Evaluates trial `x` for its contest against `incumbent`, the member it would replace.

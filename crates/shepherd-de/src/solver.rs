@@ -2,8 +2,10 @@
 //!
 //! Each generation: (1) find the p-best set, (2) draw F/Cr and build every trial serially from one
 //! RNG, (3) evaluate the trials (serially or in parallel), (4) select serially, in population
-//! order, updating the archive, the success sets and the best, then (5) update the memory. Because
-//! the RNG is used only in (2) and (4), parallel evaluation is bit-identical to serial evaluation.
+//! order, updating the archive, the success sets and the best, then (5) update the memory. With
+//! the gradient repair on, (3b) repairs infeasible trials serially between (3) and (4). Because
+//! the RNG is used only in (2), (3b) and (4), parallel evaluation is bit-identical to serial
+//! evaluation.
 //! All buffers are allocated once per run.
 
 use rand::{RngExt, SeedableRng};
@@ -13,6 +15,7 @@ use crate::error::{ConfigErrorKind, SolveError};
 use crate::eval::{evaluate_batch, evaluate_trials, MaybeSync};
 use crate::kind;
 use crate::memory::{finish_xi, normalise, shade_delta, xi_terms, Memory};
+use crate::repair;
 use crate::rng;
 use crate::selection::{epsilon_key, rank_key, select, Outcome};
 use crate::strategy::{
@@ -162,6 +165,21 @@ impl De {
         let mut evals = vec![Evaluation::feasible(0.0); np];
         evaluate_batch(problem, &pop, &mut evals, parallel).map_err(SolveError::evaluation)?;
         let mut evaluations = np;
+
+        // The gradient repair: on only if the problem provides its constraint values, which one
+        // call at the first member tells (counted; with `None` nothing is spent or drawn, so the
+        // run is bit-identical to one without the repair).
+        let mut repair_ws = None;
+        if let Some(r) = self.repair {
+            if self.max_evaluations.is_none_or(|m| m > evaluations) {
+                let mut ws = repair::Workspace::new(&lower, &upper, &grids);
+                if let Some(res) = problem.constraint_values(&pop[..d], &mut ws.cv) {
+                    res.map_err(SolveError::evaluation)?;
+                    evaluations += 1;
+                    repair_ws = Some((r, ws));
+                }
+            }
+        }
 
         // ε(0): the violation of the ⌊θ·NP⌋-th least violating initial member.
         let eps0 = epsilon.map(|(theta, _, _)| {
@@ -350,8 +368,9 @@ impl De {
             let n = self
                 .max_evaluations
                 .map_or(np, |m| (m - evaluations).min(np));
-            if epsilon.is_some() {
-                // The early-rejection contract is the feasibility rules': evaluate in full.
+            if epsilon.is_some() || repair_ws.is_some() {
+                // The early-rejection contract is the feasibility rules', and the repair needs
+                // the true violation: evaluate in full.
                 evaluate_batch(problem, &trials[..n * d], &mut trial_evals[..n], parallel)
             } else {
                 evaluate_trials(
@@ -364,6 +383,37 @@ impl De {
             }
             .map_err(SolveError::evaluation)?;
             evaluations += n;
+
+            // (3b) the gradient repair of infeasible trials, serially in population order.
+            if let Some((r, ws)) = repair_ws.as_mut() {
+                for i in 0..n {
+                    let u = trial_evals[i];
+                    // Valid and infeasible (a NaN violation is invalid, not repaired).
+                    let infeasible = u.violation > 0.0 && !u.objective.is_nan();
+                    if !infeasible {
+                        continue;
+                    }
+                    if rng.random::<f64>() >= r.rate {
+                        continue;
+                    }
+                    let avail = self.max_evaluations.map_or(usize::MAX, |m| m - evaluations);
+                    let (used, e) = repair::repair(
+                        problem,
+                        &mut trials[i * d..(i + 1) * d],
+                        &u,
+                        &lower,
+                        &upper,
+                        r.iterations,
+                        avail,
+                        ws,
+                    )
+                    .map_err(SolveError::evaluation)?;
+                    evaluations += used;
+                    if let Some(e) = e {
+                        trial_evals[i] = e;
+                    }
+                }
+            }
 
             // (4) selection.
             let mut improved = false;

@@ -21,7 +21,7 @@
 use std::convert::Infallible;
 use std::f64::consts::PI;
 
-use shepherd_de::{Evaluation, Problem};
+use shepherd_de::{ConstraintValues, Evaluation, Problem};
 
 /// The report's optima f(x*) of g01 … g24 (its Table, updated values).
 pub const OPTIMA: [f64; 24] = [
@@ -59,13 +59,19 @@ pub const DIMENSIONS: [usize; 24] = [
 /// Equality tolerance of the report.
 pub const DELTA: f64 = 1e-4;
 
-/// Accumulates the violation.
+/// Accumulates the violation and, when asked, records each constraint's value.
 #[derive(Default)]
-struct V(f64);
+struct V<'a>(f64, Option<&'a mut ConstraintValues>);
 
-impl V {
+impl V<'_> {
     /// An inequality g ≤ 0.
     fn g(&mut self, g: f64) {
+        if let Some(c) = self.1.as_mut() {
+            c.inequalities.push(g);
+        }
+        self.add(g);
+    }
+    fn add(&mut self, g: f64) {
         // NaN stays NaN: an invalid evaluation.
         if g.is_nan() {
             self.0 = f64::NAN;
@@ -75,7 +81,10 @@ impl V {
     }
     /// An equality h = 0 with the report's tolerance.
     fn h(&mut self, h: f64) {
-        self.g(h.abs() - DELTA);
+        if let Some(c) = self.1.as_mut() {
+            c.equalities.push(h);
+        }
+        self.add(h.abs() - DELTA);
     }
 }
 
@@ -191,7 +200,17 @@ fn bounds(id: usize, j: usize) -> (f64, f64) {
 
 /// (objective, violation) of problem `id` at `x`.
 pub fn evaluate(id: usize, x: &[f64]) -> (f64, f64) {
-    let mut v = V::default();
+    evaluate_with(id, x, V::default())
+}
+
+/// Each constraint's value of problem `id` at `x` (gᵢ ≤ 0, hⱼ = 0 within [`DELTA`]), in the
+/// order of the report, pushed into `out`.
+pub fn constraint_values(id: usize, x: &[f64], out: &mut ConstraintValues) {
+    out.equality_tolerance = DELTA;
+    evaluate_with(id, x, V(0.0, Some(out)));
+}
+
+fn evaluate_with(id: usize, x: &[f64], mut v: V<'_>) -> (f64, f64) {
     let f = match id {
         1 => {
             let f = 5.0 * x[..4].iter().sum::<f64>()
@@ -551,7 +570,7 @@ pub fn evaluate(id: usize, x: &[f64]) -> (f64, f64) {
     (f, v.0)
 }
 
-fn g16(x: &[f64], v: &mut V) -> f64 {
+fn g16(x: &[f64], v: &mut V<'_>) -> f64 {
     let (x1, x2, x3, x4, x5) = (x[0], x[1], x[2], x[3], x[4]);
     let mut y = [0.0; 17];
     let mut c = [0.0; 17];
@@ -641,5 +660,30 @@ impl Problem for G {
             objective,
             violation,
         })
+    }
+    fn constraint_values(
+        &self,
+        x: &[f64],
+        out: &mut ConstraintValues,
+    ) -> Option<Result<(), Infallible>> {
+        constraint_values(self.0, x, out);
+        Some(Ok(()))
+    }
+}
+
+/// Problem g`id` without [`Problem::constraint_values`] (so without the gradient repair).
+#[derive(Debug, Clone, Copy)]
+pub struct Opaque(pub G);
+
+impl Problem for Opaque {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        self.0.dimension()
+    }
+    fn bounds(&self, j: usize) -> (f64, f64) {
+        self.0.bounds(j)
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Infallible> {
+        self.0.evaluate(x)
     }
 }

@@ -181,3 +181,41 @@ fn jso_smoke_run() {
         assert!(s.objective - g.optimum() < tol, "g{id:02}: {}", s.objective);
     }
 }
+
+/// g20's best known solution (Liang et al. 2006, as listed in pagmo2's `cec2006.cpp`): the
+/// report gives no feasible point for g20 and says this one violates the constraints slightly.
+/// With the report's equality tolerance 10⁻⁴ it is indeed infeasible here, so "feasible in
+/// every run" cannot be asked of g20.
+#[test]
+fn the_best_known_g20_point_is_infeasible() {
+    const X: [f64; 24] = [
+        1.28582343498528086e-18,
+        4.83460302526130664e-34,
+        0.0,
+        0.0,
+        6.30459929660781851e-18,
+        7.57192526201145068e-34,
+        5.03350698372840437e-34,
+        9.28268079616618064e-34,
+        0.0,
+        1.76723384525547359e-17,
+        3.55686101822965701e-34,
+        2.99413850083471346e-34,
+        0.158143376337580827,
+        2.29601774161699833e-19,
+        1.06106938611042947e-18,
+        1.31968344319506391e-18,
+        0.530902525044209539,
+        0.0,
+        2.89148310257773535e-18,
+        3.34892126180666159e-18,
+        0.0,
+        0.310999974151577319,
+        5.41244666317833561e-05,
+        4.84993165246959553e-16,
+    ];
+    let (f, v) = evaluate(20, &X);
+    println!("g20 at the best known point: f = {f}, violation = {v}");
+    assert!((f - OPTIMA[19]).abs() < 1e-6, "{f}");
+    assert!(v > 0.1 && (v - 0.143_75).abs() < 1e-4, "{v}");
+}
