@@ -50,6 +50,10 @@
 //!   is the vector stored.
 //! - Constraints: Deb's feasibility rules (default) or the ε-constrained method
 //!   ([`ConstraintHandling`]).
+//! - Equality-heavy problems: the opt-in gradient-based repair of infeasible trials
+//!   ([`GradientRepair`], Takahama & Sakai 2006) for problems that expose their individual
+//!   constraint values ([`Problem::constraint_values`], [`ConstraintValues`]); its evaluations
+//!   count against the budget.
 //! - Without `population(n)` the population scales with the dimension
 //!   ([`De::default_population`]).
 //!

@@ -219,3 +219,38 @@ fn the_best_known_g20_point_is_infeasible() {
     assert!((f - OPTIMA[19]).abs() < 1e-6, "{f}");
     assert!(v > 0.1 && (v - 0.143_75).abs() < 1e-4, "{v}");
 }
+
+/// g22's best known solution (Liang et al. 2006, as listed in pagmo2's `cec2006.cpp`): its
+/// objective is f* and it is feasible with the report's tolerance (violation 0 here). The
+/// repair's runs end below f* (README): the equalities' tolerance 10⁻⁴ admits such points.
+#[test]
+fn the_best_known_g22_point() {
+    const X: [f64; 22] = [
+        236.430975504001054,
+        135.82847151732463,
+        204.818152544824585,
+        6446.54654059436416,
+        3007540.83940215595,
+        4074188.65771341929,
+        32918270.5028952882,
+        130.075408394314167,
+        170.817294970528621,
+        299.924591605478554,
+        399.258113423595205,
+        330.817294971142758,
+        184.51831230897065,
+        248.64670239647424,
+        127.658546694545862,
+        269.182627528746707,
+        160.000016724090955,
+        5.29788288102680571,
+        5.13529735903945728,
+        5.59531526444068827,
+        5.43444479314453499,
+        5.07517453535834395,
+    ];
+    let (f, v) = evaluate(22, &X);
+    println!("g22 at the best known point: f = {f}, violation = {v}");
+    assert!((f - OPTIMA[21]).abs() < 1e-9, "{f}");
+    assert!(v < 1e-6, "{v}");
+}
