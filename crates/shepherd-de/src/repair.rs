@@ -55,7 +55,8 @@ use crate::{ConstraintValues, Evaluation, Problem};
 ///   not differentiated and not moved (no evaluation is spent on them).
 /// - **Budget.** Every call of [`Problem::constraint_values`] counts as one evaluation (the
 ///   point itself, then one per differentiated variable: `d + 1` per iteration) and the
-///   repaired point's final [`Problem::evaluate`] counts as one. An iteration starts only if
+///   repaired point's final [`Problem::evaluate`] (called per point, not through the batch
+///   hook) counts as one. An iteration starts only if
 ///   its `d + 1` calls and the final evaluation fit in what is left of the budget, so a run
 ///   never exceeds its evaluation limit.
 /// - **Iterations.** At most `iterations` Newton steps; the repair stops earlier when the
