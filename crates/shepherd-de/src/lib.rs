@@ -50,6 +50,10 @@
 //!   is the vector stored.
 //! - Constraints: Deb's feasibility rules (default) or the ε-constrained method
 //!   ([`ConstraintHandling`]).
+//! - Equality-heavy problems: the opt-in gradient-based repair of infeasible trials
+//!   ([`GradientRepair`], Takahama & Sakai 2006) for problems that expose their individual
+//!   constraint values ([`Problem::constraint_values`], [`ConstraintValues`]); its evaluations
+//!   count against the budget.
 //! - Without `population(n)` the population scales with the dimension
 //!   ([`De::default_population`]).
 //!
@@ -64,6 +68,7 @@ mod kind;
 mod memory;
 mod observer;
 mod problem;
+mod repair;
 mod result;
 mod rng;
 mod selection;
@@ -76,7 +81,8 @@ pub use error::{ConfigError, SolveError};
 pub use eval::MaybeSync;
 pub use memory::{weighted_arithmetic_mean, weighted_lehmer_mean, ParameterControl, Weights};
 pub use observer::{NoopObserver, Observer, PopulationStats, Progress};
-pub use problem::{Evaluation, Problem, VariableKind};
+pub use problem::{ConstraintValues, Evaluation, Problem, VariableKind};
+pub use repair::GradientRepair;
 pub use result::{Solution, StopReason};
 pub use selection::feasibility_cmp;
 pub use strategy::Strategy;

@@ -181,3 +181,76 @@ fn jso_smoke_run() {
         assert!(s.objective - g.optimum() < tol, "g{id:02}: {}", s.objective);
     }
 }
+
+/// g20's best known solution (Liang et al. 2006, as listed in pagmo2's `cec2006.cpp`): the
+/// report gives no feasible point for g20 and says this one violates the constraints slightly.
+/// With the report's equality tolerance 10⁻⁴ it is indeed infeasible here, so "feasible in
+/// every run" cannot be asked of g20.
+#[test]
+fn the_best_known_g20_point_is_infeasible() {
+    const X: [f64; 24] = [
+        1.28582343498528086e-18,
+        4.83460302526130664e-34,
+        0.0,
+        0.0,
+        6.30459929660781851e-18,
+        7.57192526201145068e-34,
+        5.03350698372840437e-34,
+        9.28268079616618064e-34,
+        0.0,
+        1.76723384525547359e-17,
+        3.55686101822965701e-34,
+        2.99413850083471346e-34,
+        0.158143376337580827,
+        2.29601774161699833e-19,
+        1.06106938611042947e-18,
+        1.31968344319506391e-18,
+        0.530902525044209539,
+        0.0,
+        2.89148310257773535e-18,
+        3.34892126180666159e-18,
+        0.0,
+        0.310999974151577319,
+        5.41244666317833561e-05,
+        4.84993165246959553e-16,
+    ];
+    let (f, v) = evaluate(20, &X);
+    println!("g20 at the best known point: f = {f}, violation = {v}");
+    assert!((f - OPTIMA[19]).abs() < 1e-6, "{f}");
+    assert!(v > 0.1 && (v - 0.143_75).abs() < 1e-4, "{v}");
+}
+
+/// g22's best known solution (Liang et al. 2006, as listed in pagmo2's `cec2006.cpp`): its
+/// objective is f* and it is feasible with the report's tolerance (violation 0 here). The
+/// repair's runs end below f* (README): the equalities' tolerance 10⁻⁴ admits such points.
+#[test]
+fn the_best_known_g22_point() {
+    const X: [f64; 22] = [
+        236.430975504001054,
+        135.82847151732463,
+        204.818152544824585,
+        6446.54654059436416,
+        3007540.83940215595,
+        4074188.65771341929,
+        32918270.5028952882,
+        130.075408394314167,
+        170.817294970528621,
+        299.924591605478554,
+        399.258113423595205,
+        330.817294971142758,
+        184.51831230897065,
+        248.64670239647424,
+        127.658546694545862,
+        269.182627528746707,
+        160.000016724090955,
+        5.29788288102680571,
+        5.13529735903945728,
+        5.59531526444068827,
+        5.43444479314453499,
+        5.07517453535834395,
+    ];
+    let (f, v) = evaluate(22, &X);
+    println!("g22 at the best known point: f = {f}, violation = {v}");
+    assert!((f - OPTIMA[21]).abs() < 1e-9, "{f}");
+    assert!(v < 1e-6, "{v}");
+}
