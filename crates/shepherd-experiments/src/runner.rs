@@ -11,7 +11,7 @@ use shepherd_flock::{
 };
 use shepherd_planning::{Navigated, Unswdst1Policy};
 use shepherd_scenario::{PolicyKind, Scenario, SpawnPattern};
-use shepherd_team::TeamPolicy;
+use shepherd_team::{StrategyKind, TeamPolicy};
 
 /// RNG stream used to spawn the flock (the simulation's own streams are the others of
 /// [`shepherd_flock::streams`]).
@@ -80,7 +80,8 @@ pub type BoxedPolicy = Box<dyn HerdingPolicy + Send>;
 /// UNSWDST1 is shepherd-planning's [`Unswdst1Policy`] with the scenario's `[planner]`
 /// settings, planning inside the field's extent. A scenario with a team gets shepherd-team's
 /// [`TeamPolicy`] for its strategy, whatever its `policy` (which then only names the rule for
-/// strays).
+/// strays); strategy `unswdst1` (with `policy = "unswdst1"`) gets the `[planner]` settings and
+/// the scenario's navigation, as the single-dog UNSWDST1 does.
 ///
 /// Public for callers that step a [`Simulation`] themselves (the Python bindings,
 /// `shepherd-py`), so that their runs are the runner's, bit for bit.
@@ -108,7 +109,16 @@ pub fn make_policy(scenario: &Scenario) -> Result<BoxedPolicy, RunError> {
         None => p,
     };
     if let Some(team) = &scenario.team {
-        // A team (issue 13): one policy for every dog, shepherd-team's strategy.
+        // A team (issue 13): one policy for every dog, shepherd-team's strategy. The paper's
+        // planner for a team (`unswdst1`) takes the `[planner]` settings and steers each dog
+        // through its own navigator (the scenario's navigation), so it is not wrapped again.
+        if team.config.strategy == StrategyKind::Unswdst1 {
+            let mut config = scenario.planner.clone();
+            config.navigation = scenario.navigation_config();
+            return TeamPolicy::with_planner(team.config.clone(), config, scenario.planning_bounds())
+                .map(|p| Box::new(p) as BoxedPolicy)
+                .map_err(|e| RunError::caused(scenario, 0, "cannot build the team", e));
+        }
         return TeamPolicy::new(team.config.clone())
             .map(|p| steered(Box::new(p)))
             .map_err(|e| RunError::caused(scenario, 0, "cannot build the team", e));

@@ -80,7 +80,7 @@ impl Scenario {
     /// row of dogs; a `[[dogs]]` team keeps its dogs and changes only the strategy).
     pub fn with_team(&self, strategy: StrategyKind, size: usize) -> Self {
         let mut s = self.clone();
-        let base = base_rule(s.policy).unwrap_or_default();
+        let base = base_rule(s.policy);
         let team = s.team.get_or_insert_with(|| TeamSpec {
             config: TeamConfig::new(strategy, size),
             layout: TeamLayout::Row {
@@ -101,11 +101,30 @@ impl Scenario {
         let Some(team) = &self.team else {
             return Ok(());
         };
-        if base_rule(self.policy).is_none() {
+        // The paper's planner for a team is the strategy `unswdst1`, and it alone plans with
+        // `policy = "unswdst1"` (whose `[planner]` section it reads).
+        let planner_team = team.config.strategy == StrategyKind::Unswdst1;
+        if planner_team && self.policy != PolicyKind::Unswdst1 {
             return Err(Issue::new(
                 "policy",
-                "a team of UNSWDST1 dogs is not built yet (issue 13 §3)",
-                "use policy = \"unswdst\" or \"strombom\" with a [team]",
+                format!(
+                    "strategy \"unswdst1\" is the paper's planner for a team and needs \
+                     policy = \"unswdst1\", got \"{}\"",
+                    self.policy
+                ),
+                "set policy = \"unswdst1\" (its [planner] section sets the DE)",
+            ));
+        }
+        if !planner_team && self.policy == PolicyKind::Unswdst1 {
+            return Err(Issue::new(
+                "team.strategy",
+                format!(
+                    "a team under policy = \"unswdst1\" is planned by strategy \"unswdst1\", \
+                     got \"{}\"",
+                    team.config.strategy
+                ),
+                "remove the strategy (it defaults to \"unswdst1\" under this policy), or use \
+                 policy = \"unswdst\" or \"strombom\" for a reactive strategy",
             ));
         }
         if let Err(e) = team.config.validate() {
@@ -173,12 +192,12 @@ fn row_direction(start: Vec2, goal: Vec2) -> Vec2 {
     }
 }
 
-/// The stray rule of a team under `policy`; `None` for UNSWDST1 (not built for teams).
-pub(crate) fn base_rule(policy: PolicyKind) -> Option<BaseRule> {
+/// The stray rule of a team under `policy` (UNSWDST1's team, strategy `unswdst1`, collects
+/// UNSWDST's strays, as the single-dog UNSWDST1 does in stage 2).
+pub(crate) fn base_rule(policy: PolicyKind) -> BaseRule {
     match policy {
-        PolicyKind::Strombom => Some(BaseRule::Strombom),
-        PolicyKind::Unswdst => Some(BaseRule::Unswdst),
-        PolicyKind::Unswdst1 => None,
+        PolicyKind::Strombom => BaseRule::Strombom,
+        PolicyKind::Unswdst | PolicyKind::Unswdst1 => BaseRule::Unswdst,
     }
 }
 
@@ -221,8 +240,13 @@ pub(crate) fn read_team(
     dogs: Option<&Vec<Spanned<FileTeamDog>>>,
 ) -> Result<ReadTeam, ScenarioError> {
     let mut spans = Vec::new();
-    let mut config = TeamConfig::new(StrategyKind::Independent, 1);
-    config.base = base_rule(policy).unwrap_or_default();
+    // The default strategy: `unswdst1` under the paper's planner, else `independent`.
+    let default = match policy {
+        PolicyKind::Unswdst1 => StrategyKind::Unswdst1,
+        PolicyKind::Strombom | PolicyKind::Unswdst => StrategyKind::Independent,
+    };
+    let mut config = TeamConfig::new(default, 1);
+    config.base = base_rule(policy);
     let mut size = None;
     let mut spacing = DEFAULT_TEAM_SPACING;
     if let Some(t) = team {

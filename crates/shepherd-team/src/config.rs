@@ -42,11 +42,16 @@ pub enum StrategyKind {
     LocalExclusion,
     /// Pierson & Schwager: the dogs evenly on an arc of width Δ opposite the goal.
     Arc,
+    /// The paper's two-stage DE planner for a team (issue 13 §3): the drivers follow one DE
+    /// flock path from their arc slots, each collector walks its own DE path to its stray
+    /// (`TeamPolicy::with_planner` gives the planner's settings). One dog: the paper's
+    /// UNSWDST1 policy.
+    Unswdst1,
 }
 
 impl StrategyKind {
     /// Every strategy, in the order of the documentation.
-    pub const ALL: [StrategyKind; 10] = [
+    pub const ALL: [StrategyKind; 11] = [
         StrategyKind::Independent,
         StrategyKind::Farthest,
         StrategyKind::Roster,
@@ -57,6 +62,7 @@ impl StrategyKind {
         StrategyKind::SectorsGlobal,
         StrategyKind::LocalExclusion,
         StrategyKind::Arc,
+        StrategyKind::Unswdst1,
     ];
 
     /// The name used in files.
@@ -72,6 +78,7 @@ impl StrategyKind {
             StrategyKind::SectorsGlobal => "sectors_global",
             StrategyKind::LocalExclusion => "local_exclusion",
             StrategyKind::Arc => "arc",
+            StrategyKind::Unswdst1 => "unswdst1",
         }
     }
 

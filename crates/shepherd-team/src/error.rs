@@ -1,8 +1,9 @@
 //! The crate's error: an opaque struct with a private kind (the workspace's style, after
-//! regex-automata's `BuildError`). `Display` says what this crate rejected; there is no lower
-//! layer, so there is never a `source()`.
+//! regex-automata's `BuildError`). `Display` says what this crate rejected; the one lower
+//! layer is the planner's settings (`unswdst1`), whose `PolicyError` is then the `source()`.
 
-/// A team's settings were rejected ([`crate::TeamConfig::validate`]).
+/// A team's settings were rejected ([`crate::TeamConfig::validate`], or the `unswdst1`
+/// strategy's planner settings, [`crate::TeamPolicy::with_planner`]).
 ///
 /// ```
 /// use shepherd_team::{DogProfile, StrategyKind, TeamConfig};
@@ -35,6 +36,8 @@ pub(crate) enum TeamErrorKind {
     },
     #[error("dog {dog}: a pinned role needs strategy \"roster\" or \"matching_arc\", not \"{strategy}\"")]
     PinnedRole { dog: usize, strategy: &'static str },
+    #[error("the unswdst1 strategy's planner settings were rejected")]
+    Planner(#[source] shepherd_planning::PolicyError),
     #[error("{field} must be finite and in ({min}, {max}], got {value}")]
     Setting {
         field: &'static str,
@@ -51,9 +54,12 @@ impl TeamError {
 
     /// The setting that was rejected, as named in a scenario file (`speed`,
     /// `sensing_radius`, `role`, `hysteresis_steps`, `exclusion_radius`, `arc_degrees`,
-    /// `herd_speed_fraction`; `dogs` for the team's size).
+    /// `herd_speed_fraction`; `dogs` for the team's size; for the `unswdst1` strategy's
+    /// planner settings, the [`PolicyError`](shepherd_planning::PolicyError)'s field, or
+    /// `planner` when it names none).
     pub fn field(&self) -> &'static str {
         match &self.kind {
+            TeamErrorKind::Planner(e) => e.field().unwrap_or("planner"),
             TeamErrorKind::NoDogs | TeamErrorKind::TooManyDogs { .. } => "dogs",
             TeamErrorKind::DogValue { field, .. } | TeamErrorKind::Setting { field, .. } => field,
             TeamErrorKind::PinnedRole { .. } => "role",

@@ -22,8 +22,10 @@ pub use config::{
     MAX_LENGTH,
 };
 pub use error::TeamError;
-pub use policy::TeamPolicy;
-pub use strategy::arc_width;
+pub use policy::{TeamPolicy, DEFAULT_PLANNING_FIELD};
+pub use strategy::{
+    arc_width, collector_circles, CollectorScene, Unswdst1TeamStats, PATH_CIRCLES,
+};
 
 /// The README's examples, compiled and run as doctests.
 #[cfg(doctest)]

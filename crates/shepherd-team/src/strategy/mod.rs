@@ -5,8 +5,10 @@ mod central;
 mod exclusion;
 mod independent;
 mod sectors;
+pub(crate) mod unswdst1;
 
 pub use arc::arc_width;
+pub use unswdst1::{collector_circles, CollectorScene, Unswdst1TeamStats, PATH_CIRCLES};
 
 use crate::config::{StrategyKind, TeamConfig};
 use shepherd_flock::{DogRecord, DogRole, WorldView};
@@ -47,6 +49,8 @@ pub(crate) fn plan(
         StrategyKind::SectorsGlobal => sectors::plan_global(w, out),
         StrategyKind::LocalExclusion => exclusion::plan(w, config, out),
         StrategyKind::Arc => arc::plan(w, config, out),
+        // Planned by `TeamPolicy` with the policy stream (`unswdst1::Unswdst1Team`).
+        StrategyKind::Unswdst1 => {}
     }
     state.previous_roles.clear();
     state.previous_roles.extend(out.iter().map(|r| r.role));
