@@ -352,3 +352,58 @@ fn bad_clone() -> Unswdst1Config {
         ..Unswdst1Config::default()
     }
 }
+
+#[test]
+fn sixty_four_dogs_plan_for_a_thousand_sheep_with_strays_and_stay_finite() {
+    // 1,000 sheep gathered in [60, 140]² (f(1000) = 200 covers them) plus 20 of them moved
+    // 250 out on a ring: 20 strays, so 20 collectors plan among ~1,000 circles each.
+    let mut rng = ChaCha8Rng::seed_from_u64(13);
+    let mut sheep =
+        spawn_uniform(1000, Vec2::splat(60.0), Vec2::splat(140.0), &[], &mut rng).expect("spawn");
+    for (k, s) in sheep.iter_mut().take(20).enumerate() {
+        let a = std::f64::consts::TAU * k as f64 / 20.0;
+        *s = Vec2::new(100.0, 100.0) + Vec2::new(a.cos(), a.sin()) * 250.0;
+    }
+    let setup = Setup {
+        params: ModelParams::default(),
+        sheep,
+        dogs: (0..64)
+            .map(|k| Vec2::new(190.0, 10.0 + 180.0 * k as f64 / 64.0))
+            .collect(),
+        obstacles: vec![Circle::new(Vec2::new(30.0, 30.0), 8.0)],
+        field: Field::Open,
+        goal: Goal {
+            region: Circle::new(Vec2::ZERO, 15.0),
+            criterion: SuccessCriterion::AllSheep,
+            max_steps: 6,
+        },
+    };
+    let mut t = team(64);
+    let mut traj = Trajectory::default();
+    let out = Simulation::new(setup, 2)
+        .expect("valid")
+        .run(&mut t, &mut traj);
+    assert_eq!((out.diverged, out.steps), (None, 6));
+    let stats = t.unswdst1_stats().expect("unswdst1");
+    // At least one plan per stray (more when the matching swaps strays between collectors as
+    // they move: matching_arc's assignment has no hysteresis).
+    assert!(stats.replan_assignment >= 20, "{stats:?}");
+    assert_eq!(stats.plan_errors + stats.collector_infeasible, 0, "{stats:?}");
+    for f in &traj.frames[1..] {
+        assert_eq!(f.dog_records.len(), 64);
+        // Every stray has its own collector, but the ring sheep on the goal's side of the
+        // flock may lie in UNSWDST's band (ignored) as the sub-goal moves.
+        let collectors = f
+            .dog_records
+            .iter()
+            .filter(|r| r.role == DogRole::Collect)
+            .count();
+        assert!((19..=20).contains(&collectors), "{collectors}");
+        assert!(f.sheep.iter().chain(&f.dogs).all(|p| p.is_finite()));
+        assert!(f
+            .dog_records
+            .iter()
+            .filter_map(|r| r.target)
+            .all(|p| p.is_finite()));
+    }
+}
