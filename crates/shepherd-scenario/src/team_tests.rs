@@ -107,13 +107,16 @@ fn bad_team_values_name_their_field_and_line() {
         .unwrap_err()
         .field()
         .starts_with("team"));
+    // A reactive strategy under policy = "unswdst1", and strategy "unswdst1" under a
+    // reactive policy: each names the key to change.
     let text = team_file(2).replace("policy = \"unswdst\"", "policy = \"unswdst1\"");
-    assert_eq!(
-        Scenario::from_toml_str(&text, "t.toml")
-            .unwrap_err()
-            .field(),
-        "policy"
-    );
+    let e = Scenario::from_toml_str(&text, "t.toml").unwrap_err();
+    assert_eq!(e.field(), "team.strategy");
+    assert!(e.to_string().contains("strategy \"unswdst1\""), "{e}");
+    let text = team_file(2).replace("matching_arc", "unswdst1");
+    let e = Scenario::from_toml_str(&text, "t.toml").unwrap_err();
+    assert_eq!(e.field(), "policy");
+    assert!(e.to_string().contains("policy = \"unswdst1\""), "{e}");
     let text = team_file(2).replace("hysteresis_steps = 4", "size = 3");
     assert_eq!(
         Scenario::from_toml_str(&text, "t.toml")
@@ -167,4 +170,44 @@ fn model_dog_push_is_read_checked_and_written_only_when_set() {
             .contains("use dog_push = \"normalised\" or dog_push = \"sum\""),
         "{e}"
     );
+}
+
+#[test]
+fn a_team_under_policy_unswdst1_is_the_planners_team() {
+    // Without a strategy, a team under policy = "unswdst1" gets strategy "unswdst1", reads
+    // its [planner] section, and round-trips.
+    let text = team_file(3)
+        .replace("policy = \"unswdst\"", "policy = \"unswdst1\"")
+        .replace("strategy = \"matching_arc\"\n", "")
+        + "\n[planner]\ngenerations = 40\n";
+    let s = Scenario::from_toml_str(&text, "t.toml").expect("valid");
+    let team = s.team.as_ref().expect("a team");
+    assert_eq!(team.config.strategy, StrategyKind::Unswdst1);
+    assert_eq!(team.size(), 3);
+    assert_eq!(s.planner.generations, 40);
+    assert_eq!(
+        Scenario::from_toml_str(&s.to_toml_string(), "b.toml").expect("reads"),
+        s
+    );
+    // Written out, the strategy is explicit; given explicitly, the same scenario.
+    let explicit = text.replace("[team]\n", "[team]\nstrategy = \"unswdst1\"\n");
+    assert_eq!(
+        Scenario::from_toml_str(&explicit, "t.toml").expect("valid"),
+        s
+    );
+    // A planner setting out of range is still the planner's error.
+    let bad = text.replace("generations = 40", "generations = 0");
+    assert!(Scenario::from_toml_str(&bad, "t.toml")
+        .unwrap_err()
+        .field()
+        .starts_with("planner"));
+    // A single-dog UNSWDST1 scenario becomes a team with with_team.
+    let one = Scenario::from_toml_str(
+        &GOOD.replace("policy = \"unswdst\"", "policy = \"unswdst1\""),
+        "one.toml",
+    )
+    .expect("valid");
+    let built = one.with_team(StrategyKind::Unswdst1, 2);
+    assert_eq!(built.validate(), Ok(()));
+    assert_eq!(built.dog_count(), 2);
 }
