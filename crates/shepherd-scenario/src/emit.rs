@@ -144,6 +144,7 @@ struct OutTeam {
     #[serde(skip_serializing_if = "Option::is_none")]
     arc_degrees: Option<f64>,
     herd_speed_fraction: f64,
+    stage1: bool,
 }
 
 fn out_team(t: &TeamSpec) -> OutTeam {
@@ -160,6 +161,7 @@ fn out_team(t: &TeamSpec) -> OutTeam {
         exclusion_radius: c.exclusion_radius,
         arc_degrees: c.arc_degrees,
         herd_speed_fraction: c.herd_speed_fraction,
+        stage1: c.stage1,
     }
 }
 

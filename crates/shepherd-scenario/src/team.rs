@@ -212,6 +212,7 @@ pub(crate) struct FileTeam {
     exclusion_radius: Option<Spanned<f64>>,
     arc_degrees: Option<Spanned<f64>>,
     herd_speed_fraction: Option<Spanned<f64>>,
+    stage1: Option<Spanned<bool>>,
 }
 
 /// One `[[dogs]]` entry as written.
@@ -306,6 +307,10 @@ pub(crate) fn read_team(
         if let Some(v) = &t.herd_speed_fraction {
             spans.push(("team.herd_speed_fraction".into(), v.span()));
             config.herd_speed_fraction = *v.get_ref();
+        }
+        if let Some(v) = &t.stage1 {
+            spans.push(("team.stage1".into(), v.span()));
+            config.stage1 = *v.get_ref();
         }
     }
     let (layout, first_start) = match dogs {

@@ -196,6 +196,15 @@ fn a_team_under_policy_unswdst1_is_the_planners_team() {
         s
     );
     // A planner setting out of range is still the planner's error.
+    // The team's stage 1 can be switched off, and that round-trips too.
+    let off = text.replace("[team]\n", "[team]\nstage1 = false\n");
+    let s_off = Scenario::from_toml_str(&off, "t.toml").expect("valid");
+    assert!(s.team.as_ref().expect("team").config.stage1);
+    assert!(!s_off.team.as_ref().expect("team").config.stage1);
+    assert_eq!(
+        Scenario::from_toml_str(&s_off.to_toml_string(), "b.toml").expect("reads"),
+        s_off
+    );
     let bad = text.replace("generations = 40", "generations = 0");
     assert!(Scenario::from_toml_str(&bad, "t.toml")
         .unwrap_err()

@@ -148,6 +148,15 @@ pub struct TeamConfig {
     /// Arc encirclement: the push of the arc as a fraction of the push of the dogs all on
     /// the drive line (0.5); Δ is the widest arc that keeps it ([`crate::arc_width`]).
     pub herd_speed_fraction: f64,
+    /// `unswdst1` with two dogs or more: the team's stage 1 first (every dog walks a DE path
+    /// round the sheep's safety circles to its slot behind the flock before the drive
+    /// starts; `true`), or straight to stage 2 (`false`).
+    #[serde(default = "yes")]
+    pub stage1: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl TeamConfig {
@@ -161,6 +170,7 @@ impl TeamConfig {
             exclusion_radius: None,
             arc_degrees: None,
             herd_speed_fraction: 0.5,
+            stage1: true,
         }
     }
 

@@ -20,6 +20,13 @@ fn team(m: usize) -> TeamPolicy {
     .expect("valid")
 }
 
+/// A team without its stage 1: stage 2 from the first step.
+fn driving_team(m: usize) -> TeamPolicy {
+    let mut c = TeamConfig::new(StrategyKind::Unswdst1, m);
+    c.stage1 = false;
+    TeamPolicy::with_planner(c, Unswdst1Config::default(), bounds()).expect("valid")
+}
+
 /// Table 2's scene: 20 sheep in [60, 100]², the goal at the origin, one obstacle in the way.
 fn table2(m: usize, seed: u64) -> Setup {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -160,7 +167,7 @@ fn drivers_take_the_arc_slots_behind_the_gcm_from_the_paths_sub_goal() {
         Vec2::new(160.0, 0.0),
     ];
     let scene = Scene::new(grid(), dogs, vec![]);
-    let mut t = team(3);
+    let mut t = driving_team(3);
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let recs = t.plan_with_rng(&scene.view(0), &mut rng).to_vec();
     let path = t.flock_path().expect("a flock path");
@@ -197,7 +204,7 @@ fn stray_scene() -> Scene {
 fn a_collector_walks_a_de_path_round_the_obstacle_outside_the_sheeps_circles() {
     let scene = stray_scene();
     let w = scene.view(0);
-    let mut t = team(3);
+    let mut t = driving_team(3);
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     let recs = t.plan_with_rng(&w, &mut rng).to_vec();
     // Dog 0 is nearest to the stray's collecting point: it collects, the others drive.
@@ -242,7 +249,7 @@ fn a_collector_walks_a_de_path_round_the_obstacle_outside_the_sheeps_circles() {
 #[test]
 fn a_new_stray_replans_and_a_steady_one_does_not() {
     let mut scene = stray_scene();
-    let mut t = team(3);
+    let mut t = driving_team(3);
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     t.plan_with_rng(&scene.view(0), &mut rng);
     let first = *t.unswdst1_stats().expect("unswdst1");
@@ -378,7 +385,7 @@ fn sixty_four_dogs_plan_for_a_thousand_sheep_with_strays_and_stay_finite() {
             max_steps: 6,
         },
     };
-    let mut t = team(64);
+    let mut t = driving_team(64);
     let mut traj = Trajectory::default();
     let out = Simulation::new(setup, 2)
         .expect("valid")
@@ -406,4 +413,33 @@ fn sixty_four_dogs_plan_for_a_thousand_sheep_with_strays_and_stay_finite() {
             .filter_map(|r| r.target)
             .all(|p| p.is_finite()));
     }
+}
+
+#[test]
+fn in_the_teams_stage_1_every_dog_walks_round_the_flock_to_its_slot() {
+    // Three dogs at the goal corner, the flock between them and its far side: a straight walk
+    // to the slots behind the flock would cross it. Stage 1 keeps every dog out of the
+    // sheep's safety circles (r_s = 65, as planned; the sheep move a little while the dogs
+    // walk), nobody collects, each dog keeps its own slot, and stage 2 follows.
+    let mut t = team(3);
+    let mut traj = Trajectory::default();
+    let out = Simulation::new(table2(3, 6), 6)
+        .expect("valid")
+        .run(&mut t, &mut traj);
+    let stats = *t.unswdst1_stats().expect("unswdst1");
+    let ended = stats.stage1_ended_at.expect("stage 1 ended") as usize;
+    assert!(!stats.stage1_timed_out, "{stats:?}");
+    assert!(ended > 50 && stats.collector_plans >= 3, "{stats:?}");
+    for f in &traj.frames[1..=ended] {
+        assert!(f.dog_records.iter().all(|r| r.role == DogRole::Drive));
+        let mut slots: Vec<usize> = f.dog_records.iter().filter_map(|r| r.slot).collect();
+        slots.sort_unstable();
+        assert_eq!(slots, [0, 1, 2]);
+        for d in &f.dogs {
+            let near = f.sheep.iter().map(|s| s.distance(*d)).fold(f64::INFINITY, f64::min);
+            assert!(near > 50.0, "a dog {near} from a sheep at step {}", f.step);
+        }
+    }
+    assert!(stats.stage2_plans > 0);
+    assert!(out.success, "{out:?}");
 }

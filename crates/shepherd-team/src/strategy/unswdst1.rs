@@ -1,7 +1,8 @@
 //! **UNSWDST1 for a team** (issue 13 §3): the paper's two-stage DE planner with `M` dogs.
 //!
 //! One dog (`M = 1`) is the paper's policy, [`Unswdst1Policy`], unchanged: the team asks it
-//! for dog 0's command, so a team of one is the single-dog run bit for bit (tested).
+//! for dog 0's command, so a team of one is the single-dog run bit for bit (tested; a dog's
+//! `speed`, if set, is its step length wherever the policy leaves the step to the model).
 //!
 //! With two dogs or more, every step (from the start-of-step world):
 //! 1. **The flock path (stage 2).** One DE path from the GCM to the goal, planned by the
@@ -40,6 +41,7 @@
 //! the flock path first, then the collectors in dog order.
 
 use crate::config::TeamConfig;
+use crate::geometry::{arc_slots, drive_frame, lateral_width, pair_in_angle_order};
 use crate::strategy::central::{self, Formation};
 use crate::strategy::State;
 use rand::RngExt;
@@ -55,6 +57,9 @@ use shepherd_planning::{
 /// How many circles a collector's path puts along each other collector's path (its samples
 /// still ahead, evenly thinned to about this many).
 pub const PATH_CIRCLES: usize = 10;
+
+/// The assignment key of stage-1 slot `k` is `STAGE1_KEY + k` (strays are their index).
+const STAGE1_KEY: usize = usize::MAX / 2;
 
 /// What a team run under `unswdst1` did (with `M ≥ 2`; a team of one counts in its
 /// single-dog policy's [`Unswdst1Policy::stats`]).
@@ -79,6 +84,10 @@ pub struct Unswdst1TeamStats {
     pub replan_drift: u64,
     /// Collector plans left infeasible after the retry (the dog then heads straight).
     pub collector_infeasible: u64,
+    /// The team's stage 1 gave up (`stage1_timeout_factor`) before every dog reached its slot.
+    pub stage1_timed_out: bool,
+    /// The step at which the team's stage 1 ended (every dog at its slot, or the timeout).
+    pub stage1_ended_at: Option<u64>,
     /// Plans that failed (an error, e.g. more than `MAX_CIRCLES` circles).
     pub plan_errors: u64,
     /// Objective evaluations of every DE run.
@@ -150,9 +159,19 @@ struct CollectorPath {
 /// One dog's collector state.
 #[derive(Debug, Clone, Default)]
 struct Collector {
-    /// The stray it was last planned for, and when.
+    /// What it was last planned for (its stray; in stage 1, [`STAGE1_KEY`] + its slot), and
+    /// when.
     attempt: Option<(usize, u64)>,
     path: Option<CollectorPath>,
+}
+
+/// The team's stage 1.
+#[derive(Debug, Clone, Default)]
+struct Stage1 {
+    done: bool,
+    /// Each dog's slot index, paired at the first step.
+    slots: Vec<usize>,
+    deadline: Option<u64>,
 }
 
 /// The team planner (the `unswdst1` strategy's state).
@@ -166,6 +185,8 @@ pub(crate) struct Unswdst1Team {
     flock: Option<FlockPath>,
     last_stage2_attempt: Option<u64>,
     stage2_started_at: Option<u64>,
+    /// The team's stage 1: each dog's slot (fixed at its first step), until it ends.
+    stage1: Stage1,
     driver_stalled: bool,
     collectors: Vec<Collector>,
     navigators: Vec<Navigator>,
@@ -186,6 +207,7 @@ impl Unswdst1Team {
             flock: None,
             last_stage2_attempt: None,
             stage2_started_at: None,
+            stage1: Stage1::default(),
             driver_stalled: false,
             collectors: Vec::new(),
             navigators: Vec::new(),
@@ -201,6 +223,7 @@ impl Unswdst1Team {
         self.flock = None;
         self.last_stage2_attempt = None;
         self.stage2_started_at = None;
+        self.stage1 = Stage1::default();
         self.driver_stalled = false;
         self.collectors.clear();
         self.navigators.clear();
@@ -261,6 +284,11 @@ impl Unswdst1Team {
         }
         if m == 1 {
             let cmd = self.single.decide(w, 0, rng);
+            // A dog's own speed, where the policy did not set this step's length itself.
+            let cmd = match team.dogs.first().and_then(|p| p.speed) {
+                Some(speed) if cmd.target.is_some() && cmd.step.is_none() => cmd.with_step(speed),
+                _ => cmd,
+            };
             commands[0] = cmd;
             records[0] = DogRecord {
                 role: match cmd.mode {
@@ -282,6 +310,12 @@ impl Unswdst1Team {
             self.collectors = vec![Collector::default(); m];
         }
         let s = self.config.resolved(w.params);
+        if !team.stage1 {
+            self.stage1.done = true;
+        }
+        if !self.stage1.done && self.approach(w, team, &s, rng, records, commands) {
+            return;
+        }
         self.update_flock_path(w, rng);
         let ahead = w.params.sheep_sheep_range * (w.sheep.len() as f64).sqrt()
             + self.config.lookahead_extra;
@@ -306,7 +340,7 @@ impl Unswdst1Team {
             let rec = records[d];
             let cmd = match (rec.role, rec.sheep, rec.target) {
                 (DogRole::Collect, Some(i), Some(target)) => {
-                    let (aim, mode) = self.collect(w, &s, d, i, target, rng);
+                    let (aim, mode) = self.collect(w, &s, d, i, Some(i), target, rng);
                     records[d].target = Some(aim);
                     DogCommand::go(aim, mode)
                 }
@@ -327,6 +361,93 @@ impl Unswdst1Team {
             }
             commands[d] = cmd;
         }
+    }
+
+    /// The team's stage 1 for this step (see the module's item 0): `true` with every dog's
+    /// record and command filled, `false` once it has ended (stage 2 starts on this step).
+    fn approach(
+        &mut self,
+        w: &WorldView<'_>,
+        team: &TeamConfig,
+        s: &ResolvedSettings,
+        rng: &mut ChaCha8Rng,
+        records: &mut [DogRecord],
+        commands: &mut [DogCommand],
+    ) -> bool {
+        let m = w.dogs.len();
+        if self.stage1.deadline.is_some_and(|t| w.step >= t) {
+            self.stats.stage1_timed_out = true;
+            return self.end_stage1(w);
+        }
+        let frame = drive_frame(w);
+        let spread = w
+            .sheep
+            .iter()
+            .map(|q| q.distance(w.gcm))
+            .fold(0.0, f64::max);
+        let radius = spread + s.safety_radius + self.config.driving_margin;
+        let half = (lateral_width(w, frame) / 2.0 + w.params.sheep_sheep_range) / radius;
+        let width = 2.0 * half.min(1.0).asin();
+        let slots = arc_slots(w.gcm, frame, m, radius, width);
+        if self.stage1.slots.len() != m {
+            self.stage1.slots = pair_in_angle_order(w.dogs, &slots, w.gcm, frame);
+        }
+        let first = self.stage1.deadline.is_none();
+        let mut longest: f64 = 0.0;
+        let mut arrived = 0;
+        for d in 0..m {
+            let k = self.stage1.slots[d];
+            let slot = slots[k];
+            let (aim, mode) = self.collect(w, s, d, STAGE1_KEY + k, None, slot, rng);
+            let path = self.collectors[d].path.as_ref();
+            let end = path.and_then(|p| p.samples.last().copied()).unwrap_or(slot);
+            longest = longest.max(path.map_or(w.dogs[d].distance(slot), |p| {
+                p.samples.windows(2).map(|q| q[0].distance(q[1])).sum()
+            }));
+            let here = w.dogs[d].distance(end) <= s.arrival_tolerance;
+            arrived += usize::from(here);
+            records[d] = DogRecord {
+                role: DogRole::Drive,
+                target: Some(aim),
+                slot: Some(k),
+                ..DogRecord::default()
+            };
+            let cmd = if here {
+                // At its slot: it waits for the others (no step, no noise).
+                DogCommand::stay(DogMode::FollowingPath)
+            } else {
+                let mode = match mode {
+                    DogMode::Collecting => DogMode::Driving,
+                    other => other,
+                };
+                match team.dogs.get(d).and_then(|p| p.speed) {
+                    Some(speed) => DogCommand::go(aim, mode).with_step(speed),
+                    None => DogCommand::go(aim, mode),
+                }
+            };
+            commands[d] = self.navigators[d].steer(w, d, cmd);
+            if self.navigators[d].take_stall() {
+                self.stalled[d] = true;
+            }
+        }
+        if arrived == m {
+            return self.end_stage1(w);
+        }
+        if first && self.config.stage1_timeout_factor > 0.0 {
+            let steps = self.config.stage1_timeout_factor * longest / w.params.dog_step;
+            self.stage1.deadline = Some(w.step + steps.ceil().min(1e15) as u64 + 20);
+        }
+        true
+    }
+
+    /// Ends the team's stage 1: every stage-1 path dropped.
+    fn end_stage1(&mut self, w: &WorldView<'_>) -> bool {
+        self.stage1.done = true;
+        self.stats.stage1_ended_at = Some(w.step);
+        for c in &mut self.collectors {
+            *c = Collector::default();
+        }
+        false
     }
 
     /// Plans or replans the flock path (see the module's rule 1).
@@ -392,18 +513,20 @@ impl Unswdst1Team {
 
     /// Collector `d`'s aim point and mode this step (its stray `i`, collecting point
     /// `target`), planning its path if a rule of the module's item 4 says so.
+    #[allow(clippy::too_many_arguments)]
     fn collect(
         &mut self,
         w: &WorldView<'_>,
         s: &ResolvedSettings,
         d: usize,
-        i: usize,
+        key: usize,
+        stray: Option<usize>,
         target: Vec2,
         rng: &mut ChaCha8Rng,
     ) -> (Vec2, DogMode) {
         let dog = w.dogs[d];
         let c = &self.collectors[d];
-        let assigned = c.attempt.map(|(sheep, _)| sheep) == Some(i);
+        let assigned = c.attempt.map(|(k, _)| k) == Some(key);
         let due = c
             .attempt
             .is_none_or(|(_, t)| w.step >= t.saturating_add(self.config.stage1_replan_interval));
@@ -425,9 +548,9 @@ impl Unswdst1Team {
                 self.stats.replan_assignment += 1;
             }
             self.stalled[d] = false;
-            let path = self.plan_collector(w, s, d, i, target, rng);
+            let path = self.plan_collector(w, s, d, stray, target, rng);
             let c = &mut self.collectors[d];
-            c.attempt = Some((i, w.step));
+            c.attempt = Some((key, w.step));
             c.path = path.map(|samples| CollectorPath {
                 progress: 0,
                 samples,
@@ -455,7 +578,7 @@ impl Unswdst1Team {
         w: &WorldView<'_>,
         s: &ResolvedSettings,
         d: usize,
-        i: usize,
+        stray: Option<usize>,
         target: Vec2,
         rng: &mut ChaCha8Rng,
     ) -> Option<Vec<Vec2>> {
@@ -482,7 +605,7 @@ impl Unswdst1Team {
             let scene = CollectorScene {
                 dog: w.dogs[d],
                 target,
-                stray: i,
+                stray: stray.unwrap_or(usize::MAX),
                 sheep: w.sheep,
                 safety_radius: s.safety_radius,
                 obstacles: w.obstacles,
