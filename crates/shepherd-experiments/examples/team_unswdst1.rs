@@ -3,12 +3,13 @@
 //! strategy over a few seeds.
 //!
 //! ```text
-//! cargo run --release -p shepherd-experiments --example team_unswdst1 -- [SEEDS] [N]
+//! cargo run -p shepherd-experiments --example team_unswdst1 -- [SEEDS] [N]
 //! ```
 //!
 //! Every scenario is the layout's file with `[dog]` turned into a row of `M` dogs 10 apart
 //! (`Scenario::with_team`); the reactive strategies run under `policy = "unswdst"` (UNSWDST's
-//! strays), `unswdst1` under the file's `policy = "unswdst1"` and `[planner]` defaults. Run
+//! strays), `unswdst1` under the file's `policy = "unswdst1"` and `[planner]` defaults, with
+//! and without the team's stage 1 (`[team] stage1`). Run
 //! `k` of a row uses the runner's seed `k` of the file, so every strategy meets the same flocks.
 
 use shepherd_experiments::{run_one, PolicyKind, Scenario};
@@ -38,12 +39,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             None => base,
         };
         for m in [1, 2, 4] {
-            for kind in STRATEGIES {
+            let rows = STRATEGIES
+                .iter()
+                .map(|&k| (k, true))
+                .chain((m > 1).then_some((StrategyKind::Unswdst1, false)));
+            for (kind, stage1) in rows {
                 let policy = match kind {
                     StrategyKind::Unswdst1 => PolicyKind::Unswdst1,
                     _ => PolicyKind::Unswdst,
                 };
-                let s = base.with_policy(policy).with_team(kind, m);
+                let mut s = base.with_policy(policy).with_team(kind, m);
+                if let Some(t) = s.team.as_mut() {
+                    t.config.stage1 = stage1;
+                }
+                let label = if stage1 {
+                    kind.to_string()
+                } else {
+                    format!("{kind}, stage1 = false")
+                };
                 s.validate()?;
                 let mut ok = Vec::new();
                 let mut worst = 0;
@@ -60,7 +73,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     format!("{:.0}", ok.iter().sum::<f64>() / ok.len() as f64)
                 };
                 println!(
-                    "| {layout} | {} | {m} | {kind} | {}/{seeds} | {mean} | {worst} |",
+                    "| {layout} | {} | {m} | {label} | {}/{seeds} | {mean} | {worst} |",
                     s.flock.n,
                     ok.len()
                 );

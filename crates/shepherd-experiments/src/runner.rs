@@ -115,9 +115,13 @@ pub fn make_policy(scenario: &Scenario) -> Result<BoxedPolicy, RunError> {
         if team.config.strategy == StrategyKind::Unswdst1 {
             let mut config = scenario.planner.clone();
             config.navigation = scenario.navigation_config();
-            return TeamPolicy::with_planner(team.config.clone(), config, scenario.planning_bounds())
-                .map(|p| Box::new(p) as BoxedPolicy)
-                .map_err(|e| RunError::caused(scenario, 0, "cannot build the team", e));
+            return TeamPolicy::with_planner(
+                team.config.clone(),
+                config,
+                scenario.planning_bounds(),
+            )
+            .map(|p| Box::new(p) as BoxedPolicy)
+            .map_err(|e| RunError::caused(scenario, 0, "cannot build the team", e));
         }
         return TeamPolicy::new(team.config.clone())
             .map(|p| steered(Box::new(p)))

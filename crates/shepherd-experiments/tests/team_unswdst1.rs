@@ -53,6 +53,9 @@ fn a_team_of_one_runs_as_the_single_dog_unswdst1() {
     assert_eq!(ra.outcome, rb.outcome);
     assert_eq!(a.frames.len(), b.frames.len());
     for (fa, fb) in a.frames.iter().zip(&b.frames) {
-        assert_eq!((fa.sheep.as_slice(), fa.dogs.as_slice()), (fb.sheep.as_slice(), fb.dogs.as_slice()));
+        assert_eq!(
+            (fa.sheep.as_slice(), fa.dogs.as_slice()),
+            (fb.sheep.as_slice(), fb.dogs.as_slice())
+        );
     }
 }

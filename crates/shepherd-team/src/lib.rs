@@ -23,9 +23,7 @@ pub use config::{
 };
 pub use error::TeamError;
 pub use policy::{TeamPolicy, DEFAULT_PLANNING_FIELD};
-pub use strategy::{
-    arc_width, collector_circles, CollectorScene, Unswdst1TeamStats, PATH_CIRCLES,
-};
+pub use strategy::{arc_width, collector_circles, CollectorScene, Unswdst1TeamStats, PATH_CIRCLES};
 
 /// The README's examples, compiled and run as doctests.
 #[cfg(doctest)]

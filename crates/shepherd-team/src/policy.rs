@@ -1,8 +1,8 @@
 //! [`TeamPolicy`]: a strategy as a [`HerdingPolicy`].
 
+use crate::config::StrategyKind;
 use crate::config::TeamConfig;
 use crate::error::TeamError;
-use crate::config::StrategyKind;
 use crate::error::TeamErrorKind;
 use crate::strategy::unswdst1::Unswdst1Team;
 use crate::strategy::{plan, State, Unswdst1TeamStats};
@@ -131,9 +131,7 @@ impl TeamPolicy {
 
     /// `unswdst1` with two dogs or more: dog `dog`'s current collector path (its samples).
     pub fn collector_path(&self, dog: usize) -> Option<&[Vec2]> {
-        self.planner
-            .as_deref()
-            .and_then(|p| p.collector_path(dog))
+        self.planner.as_deref().and_then(|p| p.collector_path(dog))
     }
 
     /// Plans the whole team for `w` now with the policy stream `rng` (what the first
@@ -215,8 +213,10 @@ impl HerdingPolicy for TeamPolicy {
     }
 
     fn plan_counters(&self) -> PlanCounters {
-        self.planner.as_deref().map_or_else(PlanCounters::default, |p| {
-            p.plan_counters(self.records.len())
-        })
+        self.planner
+            .as_deref()
+            .map_or_else(PlanCounters::default, |p| {
+                p.plan_counters(self.records.len())
+            })
     }
 }

@@ -31,8 +31,14 @@ fn driving_team(m: usize) -> TeamPolicy {
 fn table2(m: usize, seed: u64) -> Setup {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let obstacles = vec![Circle::new(Vec2::new(40.0, 40.0), 10.0)];
-    let sheep = spawn_uniform(20, Vec2::splat(60.0), Vec2::splat(100.0), &obstacles, &mut rng)
-        .expect("spawn");
+    let sheep = spawn_uniform(
+        20,
+        Vec2::splat(60.0),
+        Vec2::splat(100.0),
+        &obstacles,
+        &mut rng,
+    )
+    .expect("spawn");
     Setup {
         params: ModelParams::default(),
         sheep,
@@ -102,7 +108,10 @@ fn the_same_seed_gives_the_same_team_run_bit_for_bit() {
     assert_eq!(out, out2);
     assert_eq!(a, b);
     assert_eq!(stats, stats2);
-    assert!(stats.stage2_plans > 0 && stats.collector_plans > 0, "{stats:?}");
+    assert!(
+        stats.stage2_plans > 0 && stats.collector_plans > 0,
+        "{stats:?}"
+    );
     assert!(a.frames[1..]
         .iter()
         .any(|f| f.dog_records.iter().any(|r| r.role == DogRole::Collect)));
@@ -178,7 +187,9 @@ fn drivers_take_the_arc_slots_behind_the_gcm_from_the_paths_sub_goal() {
         recs.iter().map(|r| r.slot).collect::<Vec<_>>(),
         [Some(0), Some(2), Some(1)]
     );
-    let at = |deg: f64| Vec2::new(100.0, 0.0) + Vec2::new(deg.to_radians().cos(), deg.to_radians().sin()) * 6.0;
+    let at = |deg: f64| {
+        Vec2::new(100.0, 0.0) + Vec2::new(deg.to_radians().cos(), deg.to_radians().sin()) * 6.0
+    };
     for (r, want) in recs.iter().zip([at(-30.0), at(30.0), at(0.0)]) {
         let got = r.target.expect("a slot");
         // The DE's path is straight up to its own tolerance: the slots within 0.05.
@@ -197,7 +208,11 @@ fn stray_scene() -> Scene {
         Vec2::new(150.0, -40.0),
         Vec2::new(160.0, 0.0),
     ];
-    Scene::new(sheep, dogs, vec![Circle::new(Vec2::new(100.0, 100.0), 10.0)])
+    Scene::new(
+        sheep,
+        dogs,
+        vec![Circle::new(Vec2::new(100.0, 100.0), 10.0)],
+    )
 }
 
 #[test]
@@ -271,7 +286,12 @@ fn a_new_stray_replans_and_a_steady_one_does_not() {
     assert_eq!(stats.replan_assignment, 2);
     assert!(stats.collector_plans > first.collector_plans);
     let path = t.collector_path(1).expect("a path");
-    assert!(path.last().expect("samples").distance(w.collecting_point(0)) < 1e-9);
+    assert!(
+        path.last()
+            .expect("samples")
+            .distance(w.collecting_point(0))
+            < 1e-9
+    );
 }
 
 #[test]
@@ -348,8 +368,7 @@ fn bad_planner_settings_are_an_error_naming_the_setting() {
     assert_eq!(e.field(), "planner");
     // Other strategies ignore the planner.
     assert!(
-        TeamPolicy::with_planner(TeamConfig::new(StrategyKind::Arc, 2), bad_clone(), empty)
-            .is_ok()
+        TeamPolicy::with_planner(TeamConfig::new(StrategyKind::Arc, 2), bad_clone(), empty).is_ok()
     );
 }
 
@@ -395,7 +414,11 @@ fn sixty_four_dogs_plan_for_a_thousand_sheep_with_strays_and_stay_finite() {
     // At least one plan per stray (more when the matching swaps strays between collectors as
     // they move: matching_arc's assignment has no hysteresis).
     assert!(stats.replan_assignment >= 20, "{stats:?}");
-    assert_eq!(stats.plan_errors + stats.collector_infeasible, 0, "{stats:?}");
+    assert_eq!(
+        stats.plan_errors + stats.collector_infeasible,
+        0,
+        "{stats:?}"
+    );
     for f in &traj.frames[1..] {
         assert_eq!(f.dog_records.len(), 64);
         // Every stray has its own collector, but the ring sheep on the goal's side of the
@@ -436,7 +459,11 @@ fn in_the_teams_stage_1_every_dog_walks_round_the_flock_to_its_slot() {
         slots.sort_unstable();
         assert_eq!(slots, [0, 1, 2]);
         for d in &f.dogs {
-            let near = f.sheep.iter().map(|s| s.distance(*d)).fold(f64::INFINITY, f64::min);
+            let near = f
+                .sheep
+                .iter()
+                .map(|s| s.distance(*d))
+                .fold(f64::INFINITY, f64::min);
             assert!(near > 50.0, "a dog {near} from a sheep at step {}", f.step);
         }
     }

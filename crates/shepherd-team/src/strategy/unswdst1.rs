@@ -5,6 +5,17 @@
 //! `speed`, if set, is its step length wherever the policy leaves the step to the model).
 //!
 //! With two dogs or more, every step (from the start-of-step world):
+//! 0. **The team's stage 1** (`TeamConfig::stage1`, on by default), before anything else:
+//!    `M` slots evenly on an arc about the GCM at the single-dog driving point's distance,
+//!    `R_flock + safety_radius + driving_margin`, centred on the ray from the goal through the
+//!    GCM, its chord the flock's width plus `2·r_a`; dogs and slots paired once, in angle
+//!    order, at the first step. Every dog walks a DE path to its slot by the collector rule
+//!    below with no stray (so the sheep's circles have the full `safety_radius` unless a dog
+//!    starts closer); a dog at the end of its path waits (no step, no noise) while the slots
+//!    follow the flock (a slot that moved more than `off_path_distance` from the path's end is
+//!    replanned). Nobody collects. Stage 1 ends when every dog is within `arrival_tolerance`
+//!    of its path's end, or after `stage1_timeout_factor` × the longest first path's steps
+//!    at `δ_s` + 20 steps; stage 2 starts on that step and the team never returns to stage 1.
 //! 1. **The flock path (stage 2).** One DE path from the GCM to the goal, planned by the
 //!    single-dog policy's own stage-2 planner ([`Unswdst1Policy::plan`] with
 //!    [`PlanStage::Stage2`]: its flock radius, its exact fallback). Replanned when there is no
@@ -35,8 +46,10 @@
 //! 5. Every command is steered by the dog's own [`Navigator`] (the scenario's navigation,
 //!    UNSWDST1's robust one by default): routed round obstacles, escapes from the stop rule.
 //!
-//! No team stage 1: with `M ≥ 2` the team starts in stage 2 (the drivers' approach to their
-//! slots is the navigator's route, not a DE path round the safety circles). Every DE seed is
+//! Not carried over from the single-dog policy: "going round" the flock (tried for the
+//! drivers: no better with the team's stage 1, much worse without it), its stage-2 collect
+//! factor, stage-1 restarts (one DE run per path), `stage1_after_collecting` and the
+//! stage-1 exit angle. Every DE seed is
 //! drawn from the policy stream passed to `decide` (`rng.random::<u64>()`), in a fixed order:
 //! the flock path first, then the collectors in dog order.
 
@@ -62,7 +75,8 @@ pub const PATH_CIRCLES: usize = 10;
 const STAGE1_KEY: usize = usize::MAX / 2;
 
 /// What a team run under `unswdst1` did (with `M ≥ 2`; a team of one counts in its
-/// single-dog policy's [`Unswdst1Policy::stats`]).
+/// single-dog policy's [`Unswdst1Policy::stats`]). Collector counters include the team's
+/// stage-1 paths (the same planner, with no stray).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Unswdst1TeamStats {
     /// Stage-2 (flock path) plans.
@@ -75,7 +89,7 @@ pub struct Unswdst1TeamStats {
     pub replan_shrunk: u64,
     /// Stage-2 replans: a driver stalled.
     pub replan_stalled: u64,
-    /// Collector (stage-1) DE runs, retries included.
+    /// Collector and team stage-1 DE runs, retries included.
     pub collector_plans: u64,
     /// Collector plans made because the dog became a collector or its stray changed.
     pub replan_assignment: u64,
@@ -328,7 +342,10 @@ impl Unswdst1Team {
             region: Circle::new(sub_goal, w.goal.region.radius),
             ..*w.goal
         };
-        let wv = WorldView { goal: &toward, ..*w };
+        let wv = WorldView {
+            goal: &toward,
+            ..*w
+        };
         central::plan(&wv, team, &mut self.central, Formation::Arc, records);
         for d in 0..m {
             let rec = records[d];
@@ -609,16 +626,21 @@ impl Unswdst1Team {
                 sheep: w.sheep,
                 safety_radius: s.safety_radius,
                 obstacles: w.obstacles,
-                obstacle_clearance: if attempt == 0 { s.obstacle_clearance } else { 0.0 },
+                obstacle_clearance: if attempt == 0 {
+                    s.obstacle_clearance
+                } else {
+                    0.0
+                },
                 other_paths: if attempt == 0 { &others } else { &[] },
                 path_radius: 2.0 * w.params.dog_step,
             };
             let circles = collector_circles(&scene);
             let seed = rng.random::<u64>();
             self.stats.collector_plans += 1;
-            let report = PathProblem::new(w.dogs[d], target, &circles, 0.0, grown, self.planner.path)
-                .map_err(|_| ())
-                .and_then(|problem| de_plan(&problem, &self.planner, seed).map_err(|_| ()));
+            let report =
+                PathProblem::new(w.dogs[d], target, &circles, 0.0, grown, self.planner.path)
+                    .map_err(|_| ())
+                    .and_then(|problem| de_plan(&problem, &self.planner, seed).map_err(|_| ()));
             match report {
                 Err(()) => {
                     self.stats.plan_errors += 1;
