@@ -327,7 +327,7 @@ fn collector_circles_drop_what_would_contain_an_end_and_thin_other_paths() {
         .map(|&x| Vec2::new(f64::from(x), 0.0))
         .collect();
     assert_eq!(along, want);
-    assert!(c[4..].iter().all(|c| c.radius == 3.0));
+    assert!(c[4..].iter().all(|c| c.radius.to_bits() == 3f64.to_bits()));
     // A sheep on an end: no sheep circles at all (the stray's own circle remains).
     let on_end = [Vec2::new(50.0, 0.0), Vec2::new(52.0, 0.0)];
     let c = collector_circles(&CollectorScene {

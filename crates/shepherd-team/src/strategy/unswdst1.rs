@@ -347,10 +347,9 @@ impl Unswdst1Team {
             ..*w
         };
         central::plan(&wv, team, &mut self.central, Formation::Arc, records);
-        for d in 0..m {
-            let rec = records[d];
+        for (rec, c) in records.iter().zip(&mut self.collectors) {
             if rec.role != DogRole::Collect {
-                self.collectors[d] = Collector::default();
+                *c = Collector::default();
             }
         }
         for d in 0..m {
