@@ -82,8 +82,9 @@ pub(crate) struct Watched {
 impl Watched {
     pub(crate) fn new(scenario: &Scenario) -> Result<Self> {
         let inner = match scenario.policy {
-            // As `make_policy` builds it (the same three settings), held by type.
-            PolicyKind::Unswdst1 => {
+            // As `make_policy` builds it (the same three settings), held by type. A team
+            // under UNSWDST1 (strategy `unswdst1`) is `make_policy`'s team policy.
+            PolicyKind::Unswdst1 if scenario.team.is_none() => {
                 let mut config = scenario.planner.clone();
                 config.navigation = scenario.navigation_config();
                 Inner::Planned(Box::new(
