@@ -470,3 +470,21 @@ fn in_the_teams_stage_1_every_dog_walks_round_the_flock_to_its_slot() {
     assert!(stats.stage2_plans > 0);
     assert!(out.success, "{out:?}");
 }
+
+#[test]
+fn a_collector_heads_beyond_its_nearest_sample_never_back_to_it() {
+    // Dog 0 plans at step 0, then stands 1.6 (> δ_s) to the side of its path's first sample:
+    // that sample is its nearest, and pure pursuit heads for a later one.
+    let mut scene = stray_scene();
+    let mut t = driving_team(3);
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    t.plan_with_rng(&scene.view(0), &mut rng);
+    let path = t.collector_path(0).expect("a path").to_vec();
+    let dir = (path[1] - path[0]) / path[1].distance(path[0]);
+    scene.dogs[0] = path[0] + Vec2::new(-dir.y, dir.x) * 1.6;
+    let recs = t.plan_with_rng(&scene.view(1), &mut rng).to_vec();
+    assert_eq!(t.collector_path(0), Some(path.as_slice()), "no replan");
+    let aim = recs[0].target.expect("a target");
+    let k = path.iter().position(|&p| p == aim).expect("a sample");
+    assert!(k >= 1, "aims at sample {k}");
+}

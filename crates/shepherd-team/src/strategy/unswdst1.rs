@@ -580,7 +580,8 @@ impl Unswdst1Team {
             return (target, DogMode::Collecting);
         }
         p.progress += nearest_index(&p.samples[p.progress..], dog);
-        let aim = p.samples[p.progress..]
+        // Strictly beyond the nearest sample: never back along the path.
+        let aim = p.samples[p.progress + 1..]
             .iter()
             .copied()
             .find(|q| q.distance(dog) >= w.params.dog_step)
