@@ -47,9 +47,9 @@
 //!    UNSWDST1's robust one by default): routed round obstacles, escapes from the stop rule.
 //!
 //! Not carried over from the single-dog policy: "going round" the flock (tried for the
-//! drivers: no better with the team's stage 1, much worse without it), its stage-2 collect
-//! factor, stage-1 restarts (one DE run per path), `stage1_after_collecting` and the
-//! stage-1 exit angle. Every DE seed is
+//! drivers, not kept: see the crate README's measurement), its stage-2 collect factor,
+//! stage-1 restarts (one DE run per path), `stage1_after_collecting` and the stage-1 exit
+//! angle. Every DE seed is
 //! drawn from the policy stream passed to `decide` (`rng.random::<u64>()`), in a fixed order:
 //! the flock path first, then the collectors in dog order.
 
