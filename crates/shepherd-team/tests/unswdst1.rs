@@ -488,3 +488,16 @@ fn a_collector_heads_beyond_its_nearest_sample_never_back_to_it() {
     let k = path.iter().position(|&p| p == aim).expect("a sample");
     assert!(k >= 1, "aims at sample {k}");
 }
+
+#[test]
+fn plan_without_a_stream_seeds_one_from_the_step() {
+    // `plan` (no stream) is `plan_with_rng` with a stream seeded by the step number.
+    let scene = stray_scene();
+    let (mut a, mut b) = (driving_team(3), driving_team(3));
+    let by_plan = a.plan(&scene.view(7)).to_vec();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let by_rng = b.plan_with_rng(&scene.view(7), &mut rng).to_vec();
+    assert_eq!(by_plan, by_rng);
+    assert_eq!(a.collector_path(0), b.collector_path(0));
+    assert!(a.collector_path(0).is_some());
+}
