@@ -32,6 +32,17 @@ fn entry(name: &str) -> Option<SuiteEntry> {
                 s.planner.stage1_after_collecting = true;
             })
         }
+        "lookahead" => SuiteEntry::variant("unswdst1-lookahead", PolicyKind::Unswdst1, |s| {
+            s.planner.stuck_lookahead = true;
+        }),
+        "lookahead-collect-first" => SuiteEntry::variant(
+            "unswdst1-lookahead-collect-first",
+            PolicyKind::Unswdst1,
+            |s| {
+                s.planner.stuck_lookahead = true;
+                s.planner.stage1_after_collecting = true;
+            },
+        ),
         _ => return None,
     })
 }

@@ -123,6 +123,11 @@ pub struct Unswdst1Config {
     /// planning; until then the dog collects as UNSWDST (false: plan from the first step, as
     /// the paper's framework does).
     pub stage1_after_collecting: bool,
+    /// Stage 2: where the sheep being collected makes no progress for a while, choose the
+    /// dog's point by simulating candidate points with the model (planning README,
+    /// "Lookahead when stuck", has the rules). False (default): the model's collecting point
+    /// (routed with navigation on) throughout.
+    pub stuck_lookahead: bool,
     /// Stage 1: also end stage 1 once the dog is behind the flock, i.e. the angle at the GCM
     /// between the dog and the ray from the goal through the GCM is at most this (degrees).
     /// `None` (default): stage 1 ends at the driving point only, as in the paper. Range
@@ -211,6 +216,7 @@ impl Default for Unswdst1Config {
             stage1_replan_interval: 5,
             stage1_search_margin: None,
             stage1_after_collecting: false,
+            stuck_lookahead: true,
             stage1_exit_angle_deg: None,
             stage1_pace: Stage1Pace::DogStep,
             stage1_timeout_factor: 2.0,

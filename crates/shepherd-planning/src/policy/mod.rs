@@ -4,6 +4,7 @@
 mod around;
 mod config;
 mod driving;
+mod lookahead;
 
 pub use config::{ResolvedSettings, Stage1Pace, Unswdst1Config};
 pub use driving::{place_driving_point, DrivingPointRule};
@@ -365,6 +366,8 @@ pub struct Unswdst1Policy {
     /// The sub-goal of the last stage-2 decision (what the GCM was steered toward), kept for
     /// viewers only: nothing reads it back.
     sub_goal: Option<Vec2>,
+    /// The lookahead's state ([`Unswdst1Config::stuck_lookahead`]).
+    lookahead: lookahead::Lookahead,
 }
 
 /// The box `b` grown to contain `p`.
@@ -459,6 +462,7 @@ impl Unswdst1Policy {
             stage1_deadline: None,
             stage1_spacing: None,
             sub_goal: None,
+            lookahead: lookahead::Lookahead::default(),
         }
     }
 
@@ -872,11 +876,23 @@ impl Unswdst1Policy {
         let collect_radius = self.config.stage2_collect_factor * w.herd_radius();
         let (target, mode) = match unswdst_collect_target(w.sheep, w.gcm, sub_goal, collect_radius)
         {
-            Some(k) => (self.collecting_point(w, k), DogMode::Collecting),
-            None => (
-                w.params.driving_point(w.gcm, sub_goal, n),
-                DogMode::DrivingPath,
-            ),
+            Some(k) => {
+                let default = self.collecting_point(w, k);
+                if self.config.stuck_lookahead {
+                    let nav = &self.config.navigation;
+                    if let Some(p) = self.lookahead.target(w, k, default, nav, self.bounds) {
+                        return DogCommand::go(p, DogMode::Collecting);
+                    }
+                }
+                (default, DogMode::Collecting)
+            }
+            None => {
+                self.lookahead.clear();
+                (
+                    w.params.driving_point(w.gcm, sub_goal, n),
+                    DogMode::DrivingPath,
+                )
+            }
         };
         if !self.config.stage2_go_around {
             return DogCommand::go(target, mode);
