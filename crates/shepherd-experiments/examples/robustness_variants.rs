@@ -32,17 +32,9 @@ fn entry(name: &str) -> Option<SuiteEntry> {
                 s.planner.stage1_after_collecting = true;
             })
         }
-        "lookahead" => SuiteEntry::variant("unswdst1-lookahead", PolicyKind::Unswdst1, |s| {
-            s.planner.stuck_lookahead = true;
+        "no-lookahead" => SuiteEntry::variant("unswdst1-no-lookahead", PolicyKind::Unswdst1, |s| {
+            s.planner.stuck_lookahead = false;
         }),
-        "lookahead-collect-first" => SuiteEntry::variant(
-            "unswdst1-lookahead-collect-first",
-            PolicyKind::Unswdst1,
-            |s| {
-                s.planner.stuck_lookahead = true;
-                s.planner.stage1_after_collecting = true;
-            },
-        ),
         _ => return None,
     })
 }
