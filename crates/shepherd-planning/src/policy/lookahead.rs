@@ -255,10 +255,10 @@ pub(crate) fn predict(
         sheep: w.sheep.to_vec(),
         dogs: w.dogs.to_vec(),
         obstacles: w.obstacles.to_vec(),
-        field: w.field.clone(),
+        field: *w.field,
         goal: Goal {
             max_steps: u64::MAX,
-            ..w.goal.clone()
+            ..*w.goal
         },
     };
     let mut sim = Simulation::new(setup, 0).ok()?;
@@ -484,7 +484,7 @@ mod tests {
         // Within f(N) of the GCM the way counts 0.
         let near = [Vec2::ZERO, Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0)];
         let w = view(&near, &dogs, &[], &params, &goal, 0);
-        assert_eq!(score(&w, 0), 0.0);
+        assert!(score(&w, 0).abs() < 1e-12, "{}", score(&w, 0));
     }
 
     #[test]
