@@ -7,7 +7,7 @@
 
 mod route;
 
-pub(crate) use route::grown;
+pub(crate) use route::{grown, is_direct};
 pub use route::{route_step, RouteStep};
 
 use serde::{Deserialize, Serialize};

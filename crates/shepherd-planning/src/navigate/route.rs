@@ -27,6 +27,40 @@ pub enum RouteStep {
     Blocked,
 }
 
+/// What the straight segment of a [`route_step`] is: free, impossible, or in need of a detour
+/// to the target `to` (projected out of the obstacles) with the sanitised `clearance`.
+enum Straight {
+    Direct,
+    Blocked,
+    Detour { to: Vec2, clearance: f64 },
+}
+
+/// The straight-line test of [`route_step`], without planning the way round.
+fn straight(from: Vec2, to: Vec2, obstacles: &[Circle], clearance: f64) -> Straight {
+    if obstacles.is_empty() || !from.is_finite() || !to.is_finite() {
+        return Straight::Direct;
+    }
+    let Some(to) = outside_obstacles(to, obstacles) else {
+        return Straight::Blocked;
+    };
+    let clearance = if clearance.is_finite() {
+        clearance.max(0.0)
+    } else {
+        0.0
+    };
+    if grown_iter(obstacles, clearance, from, to).any(|c| c.intersects_segment(from, to)) {
+        Straight::Detour { to, clearance }
+    } else {
+        Straight::Direct
+    }
+}
+
+/// Whether [`route_step`] with these arguments would go straight ([`RouteStep::Direct`]),
+/// decided without computing the route round the obstacles.
+pub(crate) fn is_direct(from: Vec2, to: Vec2, obstacles: &[Circle], clearance: f64) -> bool {
+    matches!(straight(from, to, obstacles, clearance), Straight::Direct)
+}
+
 /// The point `p` pushed radially out of every obstacle that contains it (the model's no-entry
 /// rule, [`resolve_position`] of a step from `p` to itself); `None` if it is still inside one.
 pub(crate) fn outside_obstacles(p: Vec2, obstacles: &[Circle]) -> Option<Vec2> {
@@ -112,20 +146,11 @@ pub fn route_step(
     clearance: f64,
     lookahead: f64,
 ) -> RouteStep {
-    if obstacles.is_empty() || !from.is_finite() || !to.is_finite() {
-        return RouteStep::Direct;
-    }
-    let Some(to) = outside_obstacles(to, obstacles) else {
-        return RouteStep::Blocked;
+    let (to, clearance) = match straight(from, to, obstacles, clearance) {
+        Straight::Direct => return RouteStep::Direct,
+        Straight::Blocked => return RouteStep::Blocked,
+        Straight::Detour { to, clearance } => (to, clearance),
     };
-    let clearance = if clearance.is_finite() {
-        clearance.max(0.0)
-    } else {
-        0.0
-    };
-    if !grown_iter(obstacles, clearance, from, to).any(|c| c.intersects_segment(from, to)) {
-        return RouteStep::Direct;
-    }
     let wanted = grown(obstacles, clearance, from, to);
     if wanted.len() > MAX_EXACT_CIRCLES {
         return RouteStep::Blocked;

@@ -21,7 +21,7 @@
 //!   own point scoring within [`HYSTERESIS`] of the best, or the straight line from the sheep
 //!   to the GCM is clear of the obstacles grown by their repulsion range.
 //! - **Candidates**: offsets from the sheep: the policy's own point's, and the points at
-//!   [`DISTANCES`] in [`DIRECTIONS`] directions, less those within 1 of an obstacle or
+//!   [`stop_disc`] and [`FAR_DISTANCES`] in [`DIRECTIONS`] directions, less those within 1 of an obstacle or
 //!   outside the policy's field.
 //! - **Prediction**: each candidate is simulated for [`HORIZON`] steps from the current
 //!   positions with the run's model parameters, noise and grazing off, headings zero (the
@@ -40,10 +40,9 @@
 
 use crate::bounds::FieldBounds;
 use crate::exact::exact_shortest_path;
-use crate::navigate::{grown, route_step, NavigationConfig, Navigator, RouteStep};
+use crate::navigate::{grown, is_direct, route_step, NavigationConfig, Navigator, RouteStep};
 use shepherd_flock::{
-    gcm, ChaCha8Rng, DogCommand, DogMode, Goal, HerdingPolicy, ModelParams, Setup, Simulation,
-    WorldView,
+    ChaCha8Rng, DogCommand, DogMode, Goal, HerdingPolicy, ModelParams, Setup, Simulation, WorldView,
 };
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
@@ -62,21 +61,15 @@ pub(crate) const COMMIT_STEPS: u64 = 20;
 pub(crate) const HYSTERESIS: f64 = 1.0;
 /// Directions round the sheep.
 pub(crate) const DIRECTIONS: usize = 16;
-/// Candidate distances from the sheep: just outside its stop disc (`3.25·r_a`), then lengths.
-pub(crate) const DISTANCES: [Distance; 4] = [
-    Distance::TimesRa(3.25),
-    Distance::Absolute(12.0),
-    Distance::Absolute(20.0),
-    Distance::Absolute(35.0),
-];
+/// Candidate distances from the sheep beyond the first, which is the radius of its stop disc
+/// ([`stop_disc`]: just outside where the stop rule freezes the dog).
+pub(crate) const FAR_DISTANCES: [f64; 3] = [12.0, 20.0, 35.0];
 
-/// A candidate distance from the sheep.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Distance {
-    /// A multiple of the sheep–sheep range `r_a`.
-    TimesRa(f64),
-    /// A length.
-    Absolute(f64),
+/// The radius round a sheep within which the dog's way to a candidate point does not go, and
+/// the nearest candidate distance: the stop rule's `dog_stop_factor·r_a` plus a quarter `r_a`
+/// (3.25·r_a with the default factor 3).
+pub(crate) fn stop_disc(params: &ModelParams) -> f64 {
+    (params.dog_stop_factor + 0.25) * params.sheep_sheep_range
 }
 
 /// The lookahead's state through a run.
@@ -111,29 +104,25 @@ impl Lookahead {
         bounds: FieldBounds,
     ) -> Option<Vec2> {
         let d = w.sheep[k].distance(w.gcm);
-        match self.tracked {
-            Some((j, best, _)) if j == k => {
-                if d < best - PROGRESS {
-                    self.tracked = Some((k, d, w.step));
-                }
+        let since = match self.tracked {
+            Some((j, best, since)) if j == k && d >= best - PROGRESS => since,
+            Some((j, ..)) if j == k => {
+                self.tracked = Some((k, d, w.step));
+                w.step
             }
             _ => {
                 self.clear();
                 self.tracked = Some((k, d, w.step));
+                w.step
             }
-        }
-        let (_, _, since) = self.tracked.expect("tracked above");
+        };
         if !self.active && w.step - since >= STUCK_STEPS {
             self.active = true;
         }
         if !self.active {
             return None;
         }
-        let clearance = w.params.obstacle_range;
-        if matches!(
-            route_step(w.sheep[k], w.gcm, w.obstacles, clearance, 1.0),
-            RouteStep::Direct
-        ) {
+        if is_direct(w.sheep[k], w.gcm, w.obstacles, w.params.obstacle_range) {
             // The straight way is open: the model's push works again.
             self.resume(k, d, w.step);
             return None;
@@ -174,13 +163,8 @@ pub(crate) fn candidates(
     bounds: FieldBounds,
 ) -> Vec<Vec2> {
     let s = w.sheep[k];
-    let r_a = w.params.sheep_sheep_range;
     let mut out = vec![default];
-    for d in DISTANCES {
-        let len = match d {
-            Distance::TimesRa(f) => f * r_a,
-            Distance::Absolute(l) => l,
-        };
+    for len in std::iter::once(stop_disc(w.params)).chain(FAR_DISTANCES) {
         for i in 0..DIRECTIONS {
             let angle = std::f64::consts::TAU * i as f64 / DIRECTIONS as f64;
             let offset = len * Vec2::new(angle.cos(), angle.sin());
@@ -277,7 +261,7 @@ pub(crate) fn predict(
 /// half the other sheep's summed distances beyond `f(N)`.
 pub(crate) fn score(w: &WorldView<'_>, k: usize) -> f64 {
     let f = w.herd_radius();
-    let c = gcm(w.sheep);
+    let c = w.gcm;
     let s = w.sheep[k];
     let way = if s.distance(c) <= f {
         0.0
@@ -304,7 +288,7 @@ pub(crate) fn score(w: &WorldView<'_>, k: usize) -> f64 {
 pub(crate) fn approach(w: &WorldView<'_>, k: usize, target: Vec2) -> Vec2 {
     let dog = w.dogs[0];
     let p = w.params;
-    let disc = Circle::new(w.sheep[k], (p.dog_stop_factor + 0.25) * p.sheep_sheep_range);
+    let disc = Circle::new(w.sheep[k], stop_disc(p));
     let mut circles = grown(w.obstacles, p.obstacle_range, dog, target);
     circles.extend(grown(&[disc], 0.0, dog, target));
     match route_step(dog, target, &circles, 0.0, p.dog_step) {
@@ -343,7 +327,7 @@ impl HerdingPolicy for HoldAt {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use shepherd_flock::{Field, SuccessCriterion};
+    use shepherd_flock::{gcm, Field, SuccessCriterion};
     use shepherd_geom::Circle;
 
     fn goal() -> Goal {
@@ -453,7 +437,7 @@ mod tests {
         let small = FieldBounds::new(Vec2::new(-100.0, -15.0), Vec2::splat(200.0));
         let c = candidates(&w, 0, default, small);
         assert_eq!(c[0], default);
-        assert!(c.len() > 1 && c.len() <= 1 + DIRECTIONS * DISTANCES.len());
+        assert!(c.len() > 1 && c.len() <= 1 + DIRECTIONS * (1 + FAR_DISTANCES.len()));
         for &offset in &c[1..] {
             let p = sheep[0] + offset;
             assert!(obstacles[0].signed_distance(p) > 1.0, "{p:?}");
@@ -495,7 +479,7 @@ mod tests {
         let w = view(&sheep, &below, &[], &params, &goal, 0);
         // To the far side (north-west) of the sheep: round the disc, not through it.
         let next = approach(&w, 0, Vec2::new(-7.0, 3.0));
-        let disc = (params.dog_stop_factor + 0.25) * params.sheep_sheep_range;
+        let disc = stop_disc(&params);
         assert!(next.distance(sheep[0]) >= disc - 1e-6, "{next:?}");
         assert!((next.distance(w.dogs[0]) - params.dog_step).abs() < 1e-6);
         // A target in the open on the near side: straight there.
