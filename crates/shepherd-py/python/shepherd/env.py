@@ -118,6 +118,32 @@ class _Actions:
             self.space = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
 
 
+def _configure(
+    env: Any,
+    scenario: Union[None, str, Scenario],
+    action_type: str,
+    raw_positions: bool,
+    reward_fn: Optional[Callable[..., Any]],
+    max_steps: Optional[int],
+    overrides: Optional[Dict[str, Any]],
+    render_mode: Optional[str],
+    render_size: int,
+) -> None:
+    """The constructor arguments every environment of this package shares (the single env and
+    :class:`shepherd.pettingzoo.HerdingParallelEnv`), checked and set on ``env``: ``scenario``,
+    ``raw_positions``, ``reward_fn``, ``render_mode``, ``render_size``, ``_actions`` and
+    ``_scale`` (the field's larger side)."""
+    if render_mode is not None and render_mode not in env.metadata["render_modes"]:
+        raise ValueError(f"render_mode: None or 'rgb_array', got {render_mode!r}")
+    env.scenario = make_scenario(scenario, overrides, max_steps)
+    env.raw_positions = bool(raw_positions)
+    env.reward_fn = reward_fn if reward_fn is not None else DefaultReward()
+    env.render_mode = render_mode
+    env.render_size = int(render_size)
+    env._actions = _Actions(env.scenario, action_type)
+    env._scale = float(np.max(np.subtract(env.scenario.field_max, env.scenario.field_min)))
+
+
 def _render(scenario: Scenario, sheep: np.ndarray, dogs: np.ndarray, size: int) -> np.ndarray:
     lo = np.array(scenario.field_min)
     hi = np.array(scenario.field_max)
@@ -167,18 +193,12 @@ class HerdingEnv(gym.Env):
         render_mode: Optional[str] = None,
         render_size: int = 256,
     ):
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode: None or 'rgb_array', got {render_mode!r}")
-        self.scenario = make_scenario(scenario, overrides, max_steps)
-        self.raw_positions = bool(raw_positions)
-        self.reward_fn = reward_fn if reward_fn is not None else DefaultReward()
-        self.render_mode = render_mode
-        self.render_size = int(render_size)
-        self._actions = _Actions(self.scenario, action_type)
+        _configure(
+            self, scenario, action_type, raw_positions, reward_fn, max_steps, overrides, render_mode, render_size
+        )
         self.action_space = self._actions.space
         width = N_FEATURES + (2 * self.scenario.n if self.raw_positions else 0)
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(width,), dtype=np.float32)
-        self._scale = float(np.max(np.subtract(self.scenario.field_max, self.scenario.field_min)))
         self.sim: Optional[Simulation] = None
         self._over = False
         self._last: Dict[str, Any] = {}

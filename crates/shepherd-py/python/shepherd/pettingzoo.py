@@ -42,6 +42,7 @@ the whole flock's features).
 
 from __future__ import annotations
 
+import copy
 from typing import Any, Callable, Dict, List, Optional, Union
 
 import numpy as np
@@ -57,7 +58,7 @@ from gymnasium import spaces
 from gymnasium.utils import seeding
 
 from . import N_FEATURES, OBS_BOUND, Scenario, Simulation
-from .env import DefaultReward, _Actions, _render, make_scenario
+from .env import _configure, _render
 
 __all__ = ["HerdingParallelEnv", "parallel_env"]
 
@@ -90,14 +91,9 @@ class HerdingParallelEnv(ParallelEnv):
         render_mode: Optional[str] = None,
         render_size: int = 256,
     ):
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode: None or 'rgb_array', got {render_mode!r}")
-        self.scenario = make_scenario(scenario, overrides, max_steps)
-        self.raw_positions = bool(raw_positions)
-        self.reward_fn = reward_fn if reward_fn is not None else DefaultReward()
-        self.render_mode = render_mode
-        self.render_size = int(render_size)
-        self._actions = _Actions(self.scenario, action_type)
+        _configure(
+            self, scenario, action_type, raw_positions, reward_fn, max_steps, overrides, render_mode, render_size
+        )
         m = self.scenario.dog_count
         self.possible_agents: List[str] = [f"dog_{k}" for k in range(m)]
         self.agents: List[str] = []
@@ -106,14 +102,12 @@ class HerdingParallelEnv(ParallelEnv):
         self._observation_spaces = {
             a: spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(width,), dtype=np.float32) for a in self.possible_agents
         }
-        if self._actions.kind == "discrete":
-            self._action_spaces: Dict[str, spaces.Space] = {a: spaces.Discrete(9) for a in self.possible_agents}
-        else:
-            self._action_spaces = {
-                a: spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32) for a in self.possible_agents
-            }
+        # One copy of the single env's space per agent (seeding one agent's space must not
+        # seed another's).
+        self._action_spaces: Dict[str, spaces.Space] = {
+            a: copy.deepcopy(self._actions.space) for a in self.possible_agents
+        }
         self._roles = [p.get("role") for p in self.scenario.dog_profiles]
-        self._scale = float(np.max(np.subtract(self.scenario.field_max, self.scenario.field_min)))
         self._np_random: Optional[np.random.Generator] = None
         self.sim: Optional[Simulation] = None
         self._last: Dict[str, Any] = {}
