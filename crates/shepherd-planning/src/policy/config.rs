@@ -124,9 +124,9 @@ pub struct Unswdst1Config {
     /// the paper's framework does).
     pub stage1_after_collecting: bool,
     /// Stage 2: where the sheep being collected makes no progress for a while, choose the
-    /// dog's point by simulating candidate points with the model (planning README,
-    /// "Lookahead when stuck", has the rules). False (default): the model's collecting point
-    /// (routed with navigation on) throughout.
+    /// dog's point by simulating candidate points with the model (true, the default; planning
+    /// README, "Lookahead when stuck", has the rules). False: the model's collecting point
+    /// (routed with navigation on) throughout, the behaviour before issue 16's lookahead.
     pub stuck_lookahead: bool,
     /// Stage 1: also end stage 1 once the dog is behind the flock, i.e. the angle at the GCM
     /// between the dog and the ray from the goal through the GCM is at most this (degrees).
