@@ -57,6 +57,8 @@ mod planner;
 mod policy;
 mod problem;
 mod scenes;
+#[cfg(test)]
+mod test_world;
 
 pub use bounds::FieldBounds;
 pub use error::{ExactError, PlanError, PolicyError, ProblemError};

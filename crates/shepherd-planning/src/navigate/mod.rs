@@ -390,7 +390,8 @@ pub fn routed_collecting_point(w: &WorldView<'_>, k: usize, clearance: f64) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use shepherd_flock::{Field, Goal, SuccessCriterion};
+    use crate::test_world::view;
+    use shepherd_flock::{Goal, SuccessCriterion};
     use shepherd_geom::Circle;
 
     /// A goal far from everything (the navigator never looks at it).
@@ -399,27 +400,6 @@ mod tests {
             region: Circle::new(Vec2::new(1000.0, 1000.0), 1.0),
             criterion: SuccessCriterion::AllSheep,
             max_steps: 10,
-        }
-    }
-
-    /// The world of `sheep`, `dogs` and `obstacles` at step 0, in an open field.
-    fn view<'a>(
-        sheep: &'a [Vec2],
-        dogs: &'a [Vec2],
-        obstacles: &'a [Circle],
-        params: &'a ModelParams,
-        goal: &'a Goal,
-    ) -> WorldView<'a> {
-        WorldView {
-            sheep,
-            sheep_headings: &[],
-            dogs,
-            goal,
-            obstacles,
-            field: &Field::Open,
-            params,
-            step: 0,
-            gcm: shepherd_flock::gcm(sheep),
         }
     }
 
@@ -434,7 +414,7 @@ mod tests {
         sheep.extend((0..9).map(|i| Vec2::new(f64::from(i % 3), 60.0 + f64::from(i / 3))));
         let (params, goal) = (ModelParams::default(), far_goal());
         let dog = [Vec2::new(0.0, -40.0)];
-        let w = view(&sheep, &dog, &obstacles, &params, &goal);
+        let w = view(&sheep, &dog, &obstacles, &params, &goal, 0);
         let straight = w.collecting_point(0);
         // Straight: r_a = 2 below the sheep, pushing it north into the gap.
         assert!(
@@ -540,7 +520,7 @@ mod tests {
         // third held step, then the detour.
         let sheep = [Vec2::new(1.0, 0.0)];
         let (params, goal) = (ModelParams::default(), far_goal());
-        let w = view(&sheep, &[Vec2::ZERO], &[], &params, &goal);
+        let w = view(&sheep, &[Vec2::ZERO], &[], &params, &goal, 0);
         let go = DogCommand::go(Vec2::new(10.0, 0.0), shepherd_flock::DogMode::Collecting);
         for step in 0..3 {
             let cmd = nav.steer(&WorldView { step, ..w }, 0, go);

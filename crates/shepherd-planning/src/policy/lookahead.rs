@@ -327,7 +327,8 @@ impl HerdingPolicy for HoldAt {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use shepherd_flock::{gcm, Field, SuccessCriterion};
+    use crate::test_world::view;
+    use shepherd_flock::SuccessCriterion;
     use shepherd_geom::Circle;
 
     fn goal() -> Goal {
@@ -350,27 +351,6 @@ mod tests {
         let dogs = vec![Vec2::new(0.0, -5.0)];
         let obstacles = vec![Circle::new(Vec2::new(0.0, 9.4), 4.8)];
         (sheep, dogs, obstacles)
-    }
-
-    fn view<'a>(
-        sheep: &'a [Vec2],
-        dogs: &'a [Vec2],
-        obstacles: &'a [Circle],
-        params: &'a ModelParams,
-        goal: &'a Goal,
-        step: u64,
-    ) -> WorldView<'a> {
-        WorldView {
-            sheep,
-            sheep_headings: &[],
-            dogs,
-            goal,
-            obstacles,
-            field: &Field::Open,
-            params,
-            step,
-            gcm: gcm(sheep),
-        }
     }
 
     #[test]
