@@ -45,6 +45,11 @@ struct Lane {
     sel: Vec<u64>,
     /// The indices of the sheep in the band (in index order).
     idx: Vec<usize>,
+    /// The block path's squared distances: `dt[j][l]` from the block's sheep `l` to sheep `j`
+    /// (itself: +∞), so that [`BLOCK`] sheep are measured, counted and summed side by side.
+    dt: Vec<[f64; BLOCK]>,
+    /// The block path's neighbours within `r_a` of one sheep (indices, in index order).
+    near: Vec<usize>,
 }
 
 /// Counts of the squared distances below a band `[lo, hi]` and up to its top.
@@ -97,6 +102,8 @@ impl Lane {
             d2: Vec::with_capacity(n),
             sel: Vec::with_capacity(n),
             idx: Vec::with_capacity(n),
+            dt: Vec::with_capacity(n),
+            near: Vec::with_capacity(n),
         }
     }
 
@@ -110,6 +117,8 @@ impl Lane {
         self.d2.resize(n, 0.0);
         self.sel.resize(n, 0);
         self.idx.resize(n, 0);
+        self.dt.resize(n, [0.0; BLOCK]);
+        self.near.resize(n, 0);
     }
 
     /// Fills `d2` with the squared distances from sheep `i` (`+∞` for itself), with the same
@@ -249,17 +258,7 @@ impl Lane {
             (rep, tau_bits, count, None)
         };
         let tau = f64::from_bits(tau_bits);
-
-        // Next band: centred on τ, twice as wide as this step's change (at least BAND_MIN,
-        // shrinking at most by half per step).
-        let (t, w) = *band;
-        let t_new = tau.sqrt();
-        let change = (t_new - t).abs();
-        *band = if change.is_finite() {
-            (t_new, (2.0 * change).max(0.5 * w).max(BAND_MIN))
-        } else {
-            (t_new, BAND_MIN)
-        };
+        next_band(band, tau);
 
         // Branch-free masked sum, in index order: adding ±0.0 leaves the sum unchanged (it
         // starts at +0.0 and so can never become −0.0), so this is bit for bit the sum of the
@@ -287,6 +286,21 @@ impl Lane {
         }
         (rep, sum / k as f64)
     }
+}
+
+/// The band hint after a selection found the `k`-th squared distance `tau`: centred on `√τ`,
+/// twice as wide as this step's change (at least [`BAND_MIN`], shrinking at most by half per
+/// step).
+#[inline]
+fn next_band(band: &mut (f64, f64), tau: f64) {
+    let (t, w) = *band;
+    let t_new = tau.sqrt();
+    let change = (t_new - t).abs();
+    *band = if change.is_finite() {
+        (t_new, (2.0 * change).max(0.5 * w).max(BAND_MIN))
+    } else {
+        (t_new, BAND_MIN)
+    };
 }
 
 /// The two bands (squared) tried for the `k`-th distance of a sheep whose last one was `t`
@@ -433,6 +447,239 @@ impl StepContext<'_> {
     }
 }
 
+/// Sheep updated side by side by the block path ([`StepContext::headings_block`]).
+const BLOCK: usize = 4;
+
+/// Band members above which the selection in a band uses `select_nth_unstable` instead of an
+/// insertion sort.
+const SMALL_SELECT: usize = 24;
+
+/// The `r`-th smallest (from 0) of `v` (IEEE bit patterns of non-negative values): an
+/// insertion sort for the few members of a band, the standard selection above
+/// [`SMALL_SELECT`]. Either gives the same value (a value, not a position, is returned).
+#[inline]
+fn nth_smallest(v: &mut [u64], r: usize) -> u64 {
+    if v.len() <= SMALL_SELECT {
+        for a in 1..v.len() {
+            let x = v[a];
+            let mut b = a;
+            while b > 0 && v[b - 1] > x {
+                v[b] = v[b - 1];
+                b -= 1;
+            }
+            v[b] = x;
+        }
+        v[r]
+    } else {
+        *v.select_nth_unstable(r).1
+    }
+}
+
+impl StepContext<'_> {
+    /// The fast path of [`heading`](Self::heading) (the reference) for the general LCM
+    /// (`1 ≤ k < N − 1`): the next headings of sheep `i0 .. i0 + out.len()` (at most
+    /// [`BLOCK`]), bit for bit those of [`heading`](Self::heading) (proptest
+    /// `block_path_matches_the_reference`).
+    ///
+    /// Why: the reference measures one sheep at a time, and its masked LCM sum is one chain
+    /// of `N` dependent additions per sheep (kept in index order for bit identity), the
+    /// wall-clock floor of its step. Here [`BLOCK`] sheep go through each pass together: one
+    /// distance pass for the block (structure of arrays over the block, vectorised) that also
+    /// counts each sheep's two bands, then per sheep a branch-free compaction of its band and
+    /// of its neighbours within `r_a` (the repulsion, no branch per sheep pair), a selection
+    /// on the band, and one masked-sum pass for the block, whose [`BLOCK`] × 2 independent
+    /// chains of additions overlap. Each sheep's sum is still its own sum in index order.
+    #[inline(always)]
+    fn headings_block(
+        &self,
+        i0: usize,
+        draws: &[(f64, f64)],
+        lane: &mut Lane,
+        band: &mut [(f64, f64)],
+        out: &mut [Vec2],
+    ) {
+        let len = out.len();
+        debug_assert!((1..=BLOCK).contains(&len));
+        let (k, r_a2) = (self.k, self.r_a2);
+        let mut xi = [0.0; BLOCK];
+        let mut yi = [0.0; BLOCK];
+        let mut lo0 = [f64::NAN; BLOCK];
+        let mut hi0 = [f64::NAN; BLOCK];
+        let mut lo1 = [f64::NAN; BLOCK];
+        let mut hi1 = [f64::NAN; BLOCK];
+        let mut forces = [(false, Vec2::ZERO, Vec2::ZERO); BLOCK];
+        for l in 0..BLOCK {
+            // Lanes past the end repeat the first sheep and are ignored.
+            let i = i0 + if l < len { l } else { 0 };
+            let si = self.sheep[i];
+            xi[l] = si.x;
+            yi[l] = si.y;
+            if l < len {
+                forces[l] = self.dogs_and_obstacles(si);
+                if forces[l].0 {
+                    let [b0, b1] = bands_around(band[l]);
+                    (lo0[l], hi0[l], lo1[l], hi1[l]) = (b0.lo, b0.hi, b1.lo, b1.hi);
+                }
+            }
+        }
+
+        // The distance pass, counting each lane's bands (NaN bounds count nothing).
+        let mut below0 = [0usize; BLOCK];
+        let mut upto0 = [0usize; BLOCK];
+        let mut below1 = [0usize; BLOCK];
+        let mut upto1 = [0usize; BLOCK];
+        for ((d, &x), &y) in lane.dt.iter_mut().zip(&lane.xs).zip(&lane.ys) {
+            let mut dd = [0.0; BLOCK];
+            for l in 0..BLOCK {
+                let dx = xi[l] - x;
+                let dy = yi[l] - y;
+                dd[l] = dx * dx + dy * dy;
+            }
+            *d = dd;
+            for l in 0..BLOCK {
+                below0[l] += usize::from(dd[l] < lo0[l]);
+                upto0[l] += usize::from(dd[l] <= hi0[l]);
+                below1[l] += usize::from(dd[l] < lo1[l]);
+                upto1[l] += usize::from(dd[l] <= hi1[l]);
+            }
+        }
+
+        let mut tau = [0.0; BLOCK];
+        let mut picked = [(0u64, 0usize, None::<usize>); BLOCK];
+        let mut reps = [Vec2::ZERO; BLOCK];
+        let mut any_lcm = false;
+        for l in 0..len {
+            let i = i0 + l;
+            // Itself: distance 0 was counted in every band's `upto` and in `below` where
+            // `0 < lo`; it is at +∞ instead.
+            lane.dt[i][l] = f64::INFINITY;
+            let bands = [
+                Band {
+                    lo: lo0[l],
+                    hi: hi0[l],
+                    below: below0[l] - usize::from(0.0 < lo0[l]),
+                    upto: upto0[l] - usize::from(0.0 <= hi0[l]),
+                },
+                Band {
+                    lo: lo1[l],
+                    hi: hi1[l],
+                    below: below1[l] - usize::from(0.0 < lo1[l]),
+                    upto: upto1[l] - usize::from(0.0 <= hi1[l]),
+                },
+            ];
+            let disturbed = forces[l].0;
+            let chosen = if disturbed {
+                bands.iter().find(|b| b.holds(k)).copied()
+            } else {
+                None
+            };
+            // One pass: the band's members and the neighbours within r_a, branch-free.
+            let (lo, hi) = chosen.map_or((f64::NAN, f64::NAN), |b| (b.lo, b.hi));
+            let (mut m, mut r) = (0, 0);
+            {
+                let (idx, near) = (&mut lane.idx[..], &mut lane.near[..]);
+                for (j, d) in lane.dt.iter().enumerate() {
+                    let d = d[l];
+                    idx[m] = j;
+                    m += usize::from((d >= lo) & (d <= hi));
+                    near[r] = j;
+                    r += usize::from((d < r_a2) & (d > 0.0));
+                }
+            }
+            let si = self.sheep[i];
+            let mut rep = Vec2::ZERO;
+            for &j in &lane.near[..r] {
+                rep += (si - self.sheep[j]) / lane.dt[j][l].sqrt();
+            }
+            reps[l] = unit(rep);
+            if !disturbed {
+                continue;
+            }
+            any_lcm = true;
+            let (tau_bits, count, tie) = if let Some(b) = chosen {
+                let (idx, sel) = (&lane.idx[..m], &mut lane.sel[..m]);
+                for (s, &j) in sel.iter_mut().zip(idx) {
+                    *s = lane.dt[j][l].to_bits();
+                }
+                let tau_bits = nth_smallest(sel, k - b.below - 1);
+                let mut count = b.below;
+                let mut ties = 0;
+                let mut tie = 0;
+                for &j in idx {
+                    let d = lane.dt[j][l].to_bits();
+                    count += usize::from(d < tau_bits);
+                    if d == tau_bits {
+                        ties += 1;
+                        tie = if ties == 1 { j } else { tie };
+                    }
+                }
+                (tau_bits, count, (ties == 1).then_some(tie))
+            } else {
+                for (s, d) in lane.sel.iter_mut().zip(&lane.dt) {
+                    *s = d[l].to_bits();
+                }
+                let tau_bits = *lane.sel.select_nth_unstable(k - 1).1;
+                let count = lane.sel[..k - 1].iter().filter(|&&d| d < tau_bits).count();
+                (tau_bits, count, None)
+            };
+            tau[l] = f64::from_bits(tau_bits);
+            picked[l] = (tau_bits, count, tie);
+            next_band(&mut band[l], tau[l]);
+        }
+        if !any_lcm {
+            for l in 0..len {
+                let (_, _, obst) = forces[l];
+                let (coin, noise_u) = draws[l];
+                out[l] = unit(self.grazing_force(coin, noise_u, reps[l], obst));
+            }
+            return;
+        }
+
+        // The masked sums, in index order for each lane (τ = 0 selects nothing: distances
+        // are ≥ 0). Adding +0.0 leaves a sum unchanged (it starts at +0.0 and so is never
+        // −0.0): bit for bit the reference's sum.
+        let mut sx = [0.0; BLOCK];
+        let mut sy = [0.0; BLOCK];
+        for (&s, d) in self.sheep.iter().zip(&lane.dt) {
+            for l in 0..BLOCK {
+                let near = d[l] < tau[l];
+                sx[l] += if near { s.x } else { 0.0 };
+                sy[l] += if near { s.y } else { 0.0 };
+            }
+        }
+        for l in 0..len {
+            let i = i0 + l;
+            let (disturbed, dog_rep, obst) = forces[l];
+            let (coin, noise_u) = draws[l];
+            let force = if disturbed {
+                let (tau_bits, count, tie) = picked[l];
+                let mut sum = Vec2::new(sx[l], sy[l]);
+                // Then the ties at τ in index order (at least one: the k-th itself).
+                match tie {
+                    Some(j) if count + 1 == k => sum += self.sheep[j],
+                    _ => {
+                        let mut count = count;
+                        for (&s, d) in self.sheep.iter().zip(&lane.dt) {
+                            if count == k {
+                                break;
+                            }
+                            if d[l].to_bits() == tau_bits {
+                                sum += s;
+                                count += 1;
+                            }
+                        }
+                    }
+                }
+                let lcm = sum / k as f64;
+                self.disturbed_force(i, lcm, reps[l], dog_rep, noise_u, obst)
+            } else {
+                self.grazing_force(coin, noise_u, reps[l], obst)
+            };
+            out[l] = unit(force);
+        }
+    }
+}
+
 impl StepContext<'_> {
     /// [`heading`](Self::heading) with [`NeighbourSearch::Tree`]: the repulsion from the
     /// sheep the tree finds within `r_a`, the LCM from [`AggregateTree::lcm`] (`hint`: the
@@ -489,6 +736,32 @@ pub(crate) fn sheep_headings(
     scratch: &mut SheepScratch,
     out: &mut [Vec2],
 ) {
+    sheep_headings_on(
+        params,
+        sheep,
+        headings,
+        dogs,
+        obstacles,
+        rng,
+        scratch,
+        out,
+        ExactPath::Block,
+    );
+}
+
+/// [`sheep_headings`] on the given [`ExactPath`].
+#[allow(clippy::too_many_arguments)]
+fn sheep_headings_on(
+    params: &ModelParams,
+    sheep: &[Vec2],
+    headings: &[Vec2],
+    dogs: &[Vec2],
+    obstacles: &[Circle],
+    rng: &mut ChaCha8Rng,
+    scratch: &mut SheepScratch,
+    out: &mut [Vec2],
+    path: ExactPath,
+) {
     let n = sheep.len();
     let k = params.neighbours.count(n);
     let all_others = k + 1 == n;
@@ -533,17 +806,49 @@ pub(crate) fn sheep_headings(
     }
     #[cfg(feature = "parallel")]
     if n >= PARALLEL_MIN_SHEEP && rayon::current_num_threads() > 1 {
-        return parallel_headings(&ctx, draws, band, lanes, out);
+        return parallel_headings(&ctx, draws, band, lanes, out, path);
     }
     let lane = &mut lanes[0];
     lane.load(sheep);
-    for (i, ((next, &draw), b)) in out
-        .iter_mut()
-        .zip(draws.iter())
-        .zip(band.iter_mut())
-        .enumerate()
-    {
-        *next = ctx.heading(i, draw, lane, b);
+    headings_range(&ctx, 0, draws, band, lane, out, path);
+}
+
+/// Which code computes the exact neighbour search's headings: the block path
+/// ([`StepContext::headings_block`], the default) or the per-sheep reference
+/// ([`StepContext::heading`]; the same bits).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum ExactPath {
+    Block,
+    #[cfg_attr(not(test), allow(dead_code))]
+    Reference,
+}
+
+/// The headings of sheep `first .. first + out.len()` into `out` (`band`: their hints), with
+/// `lane` loaded with the positions: by blocks of [`BLOCK`] sheep for the general LCM on the
+/// block path, sheep by sheep otherwise.
+fn headings_range(
+    ctx: &StepContext<'_>,
+    first: usize,
+    draws: &[(f64, f64)],
+    band: &mut [(f64, f64)],
+    lane: &mut Lane,
+    out: &mut [Vec2],
+    path: ExactPath,
+) {
+    if path == ExactPath::Block && ctx.k > 0 && !ctx.all_others {
+        for (c, (out, band)) in out
+            .chunks_mut(BLOCK)
+            .zip(band.chunks_mut(BLOCK))
+            .enumerate()
+        {
+            let i0 = first + c * BLOCK;
+            ctx.headings_block(i0, &draws[i0..i0 + out.len()], lane, band, out);
+        }
+        return;
+    }
+    for (t, (next, b)) in out.iter_mut().zip(band.iter_mut()).enumerate() {
+        let i = first + t;
+        *next = ctx.heading(i, draws[i], lane, b);
     }
 }
 
@@ -584,6 +889,7 @@ fn parallel_headings(
     band: &mut [(f64, f64)],
     lanes: &mut Vec<Lane>,
     out: &mut [Vec2],
+    path: ExactPath,
 ) {
     use rayon::prelude::*;
     let n = ctx.sheep.len();
@@ -598,11 +904,7 @@ fn parallel_headings(
         .enumerate()
         .for_each(|(c, ((out, band), lane))| {
             lane.load(ctx.sheep);
-            let first = c * chunk;
-            for (t, (next, b)) in out.iter_mut().zip(band.iter_mut()).enumerate() {
-                let i = first + t;
-                *next = ctx.heading(i, draws[i], lane, b);
-            }
+            headings_range(ctx, c * chunk, draws, band, lane, out, path);
         });
 }
 
@@ -665,7 +967,84 @@ mod tests {
         }
     }
 
+    /// One step's headings of `sheep` on both exact paths, from the same draws and hints.
+    fn both_paths(
+        params: &ModelParams,
+        sheep: &[Vec2],
+        headings: &[Vec2],
+        dogs: &[Vec2],
+        obstacles: &[Circle],
+        hints: &[(f64, f64)],
+        seed: u64,
+    ) -> [(Vec<Vec2>, Vec<(f64, f64)>); 2] {
+        use rand::SeedableRng;
+        [ExactPath::Block, ExactPath::Reference].map(|path| {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut scratch = SheepScratch::with_capacity(sheep.len());
+            scratch.band = hints.to_vec();
+            let mut out = vec![Vec2::ZERO; sheep.len()];
+            sheep_headings_on(
+                params,
+                sheep,
+                headings,
+                dogs,
+                obstacles,
+                &mut rng,
+                &mut scratch,
+                &mut out,
+                path,
+            );
+            (out, scratch.band)
+        })
+    }
+
+    fn bits(v: &[Vec2]) -> Vec<(u64, u64)> {
+        v.iter().map(|p| (p.x.to_bits(), p.y.to_bits())).collect()
+    }
+
     proptest! {
+        /// The block path gives the reference's headings bit for bit (and the same band
+        /// hints), whatever the flock, the number of neighbours, which sheep see a dog, and
+        /// the hints (none, hit or miss); integer coordinates make ties frequent.
+        #[test]
+        fn block_path_matches_the_reference(
+            pts in prop::collection::vec((-40i32..40, -40i32..40), 2..70),
+            k_frac in 0.0..1.0f64,
+            dog in (-60.0..60.0f64, -60.0..60.0f64),
+            hint in prop::collection::vec(
+                prop_oneof![Just(f64::NAN), 0.0..60.0f64], 1..8),
+            width in 0.0..6.0f64,
+            obstacle in any::<bool>(),
+            seed in any::<u64>(),
+        ) {
+            let sheep: Vec<Vec2> =
+                pts.iter().map(|&(x, y)| Vec2::new(x as f64, y as f64) * 0.5).collect();
+            let n = sheep.len();
+            let headings: Vec<Vec2> =
+                (0..n).map(|i| unit_at(i as f64 / n as f64)).collect();
+            let k = 1 + ((k_frac * (n - 1) as f64) as usize).min(n - 1);
+            let params = ModelParams {
+                neighbours: crate::NeighbourRule::Count(k),
+                sheep_dog_range: 25.0,
+                ..ModelParams::default()
+            };
+            let obstacles: Vec<Circle> = if obstacle {
+                vec![Circle::new(Vec2::new(3.0, -2.0), 4.0)]
+            } else {
+                Vec::new()
+            };
+            let hints: Vec<(f64, f64)> =
+                (0..n).map(|i| (hint[i % hint.len()], width)).collect();
+            let dogs = [Vec2::new(dog.0, dog.1)];
+            let [(fast, fast_hints), (slow, slow_hints)] =
+                both_paths(&params, &sheep, &headings, &dogs, &obstacles, &hints, seed);
+            prop_assert_eq!(bits(&fast), bits(&slow));
+            let hb = |h: &[(f64, f64)]| -> Vec<(u64, u64)> {
+                h.iter().map(|p| (p.0.to_bits(), p.1.to_bits())).collect()
+            };
+            prop_assert_eq!(hb(&fast_hints), hb(&slow_hints));
+        }
+
         /// The selection agrees with a full sort by (distance, index), bit for bit with the
         /// chosen sheep summed in index order, whatever the pivot band (none, hit or miss).
         #[test]
