@@ -45,11 +45,18 @@ struct Lane {
     sel: Vec<u64>,
     /// The indices of the sheep in the band (in index order).
     idx: Vec<usize>,
-    /// The block path's squared distances: `dt[j][l]` from the block's sheep `l` to sheep `j`
-    /// (itself: +∞), so that [`BLOCK`] sheep are measured, counted and summed side by side.
-    dt: Vec<[f64; BLOCK]>,
-    /// The block path's neighbours within `r_a` of one sheep (indices, in index order).
-    near: Vec<usize>,
+    /// The block path's squared distances: row `l` (`dt[l·N + j]`) from the block's sheep
+    /// `l` to sheep `j` (itself: +∞).
+    dt: Vec<f64>,
+    /// The block path's bit sets (64 sheep a word, one row of words per block sheep): the
+    /// sheep below its narrow band, those up to its top, ...
+    lt0: Vec<u64>,
+    le0: Vec<u64>,
+    /// ... the same for its wide band ...
+    lt1: Vec<u64>,
+    le1: Vec<u64>,
+    /// ... and the sheep closer than `r_a` (itself excluded).
+    close: Vec<u64>,
 }
 
 /// Counts of the squared distances below a band `[lo, hi]` and up to its top.
@@ -102,8 +109,12 @@ impl Lane {
             d2: Vec::with_capacity(n),
             sel: Vec::with_capacity(n),
             idx: Vec::with_capacity(n),
-            dt: Vec::with_capacity(n),
-            near: Vec::with_capacity(n),
+            dt: Vec::with_capacity(BLOCK * n),
+            lt0: Vec::with_capacity(n.div_ceil(64)),
+            le0: Vec::with_capacity(n.div_ceil(64)),
+            lt1: Vec::with_capacity(n.div_ceil(64)),
+            le1: Vec::with_capacity(n.div_ceil(64)),
+            close: Vec::with_capacity(n.div_ceil(64)),
         }
     }
 
@@ -117,8 +128,6 @@ impl Lane {
         self.d2.resize(n, 0.0);
         self.sel.resize(n, 0);
         self.idx.resize(n, 0);
-        self.dt.resize(n, [0.0; BLOCK]);
-        self.near.resize(n, 0);
     }
 
     /// Fills `d2` with the squared distances from sheep `i` (`+∞` for itself), with the same
@@ -286,6 +295,28 @@ impl Lane {
         }
         (rep, sum / k as f64)
     }
+}
+
+/// Over a band's members `(index, squared distance)` in index order: `below` plus how many
+/// are below `τ` (bits `tau_bits`), and the index at `τ` if only one is there.
+#[inline]
+fn below_and_tie(
+    members: impl Iterator<Item = (usize, f64)>,
+    below: usize,
+    tau_bits: u64,
+) -> (usize, Option<usize>) {
+    let mut count = below;
+    let mut ties = 0;
+    let mut tie = 0;
+    for (j, d) in members {
+        let d = d.to_bits();
+        count += usize::from(d < tau_bits);
+        if d == tau_bits {
+            ties += 1;
+            tie = if ties == 1 { j } else { tie };
+        }
+    }
+    (count, (ties == 1).then_some(tie))
 }
 
 /// The band hint after a selection found the `k`-th squared distance `tau`: centred on `√τ`,
@@ -481,14 +512,15 @@ impl StepContext<'_> {
     /// [`BLOCK`]), bit for bit those of [`heading`](Self::heading) (proptest
     /// `block_path_matches_the_reference`).
     ///
-    /// Why: the reference measures one sheep at a time, and its masked LCM sum is one chain
-    /// of `N` dependent additions per sheep (kept in index order for bit identity), the
-    /// wall-clock floor of its step. Here [`BLOCK`] sheep go through each pass together: one
-    /// distance pass for the block (structure of arrays over the block, vectorised) that also
-    /// counts each sheep's two bands, then per sheep a branch-free compaction of its band and
-    /// of its neighbours within `r_a` (the repulsion, no branch per sheep pair), a selection
-    /// on the band, and one masked-sum pass for the block, whose [`BLOCK`] × 2 independent
-    /// chains of additions overlap. Each sheep's sum is still its own sum in index order.
+    /// Why (measured, `flock/step_n100` and `flock_step/100`): the reference's masked LCM
+    /// sum is one chain of `N` dependent additions per sheep (kept in index order for bit
+    /// identity), and its compaction of the band and its repulsion test branch per pair of
+    /// sheep. Here [`BLOCK`] sheep go through each pass together: distances (one row per
+    /// sheep, vectorised over the others) with the neighbours within `r_a` as a bit set; the
+    /// bands as bit sets (two comparisons per pair, vectorised; the counts are popcounts), so
+    /// a band's few members are read off the set instead of compacted from a pass over all;
+    /// and one masked-sum pass for the block, whose [`BLOCK`] × 2 independent chains of
+    /// additions overlap. Each sheep's sum is still its own sum in index order.
     #[inline(always)]
     fn headings_block(
         &self,
@@ -501,125 +533,118 @@ impl StepContext<'_> {
         let len = out.len();
         debug_assert!((1..=BLOCK).contains(&len));
         let (k, r_a2) = (self.k, self.r_a2);
-        let mut xi = [0.0; BLOCK];
-        let mut yi = [0.0; BLOCK];
+        let n = self.sheep.len();
+        let words = n.div_ceil(64);
         let mut lo0 = [f64::NAN; BLOCK];
         let mut hi0 = [f64::NAN; BLOCK];
         let mut lo1 = [f64::NAN; BLOCK];
         let mut hi1 = [f64::NAN; BLOCK];
         let mut forces = [(false, Vec2::ZERO, Vec2::ZERO); BLOCK];
-        for l in 0..BLOCK {
-            // Lanes past the end repeat the first sheep and are ignored.
-            let i = i0 + if l < len { l } else { 0 };
+        lane.dt.resize(BLOCK * n, 0.0);
+        lane.close.resize(BLOCK * words, 0);
+        lane.lt0.resize(BLOCK * words, 0);
+        lane.le0.resize(BLOCK * words, 0);
+        lane.lt1.resize(BLOCK * words, 0);
+        lane.le1.resize(BLOCK * words, 0);
+        for l in 0..len {
+            let i = i0 + l;
             let si = self.sheep[i];
-            xi[l] = si.x;
-            yi[l] = si.y;
-            if l < len {
-                forces[l] = self.dogs_and_obstacles(si);
-                if forces[l].0 {
-                    let [b0, b1] = bands_around(band[l]);
-                    (lo0[l], hi0[l], lo1[l], hi1[l]) = (b0.lo, b0.hi, b1.lo, b1.hi);
-                }
+            forces[l] = self.dogs_and_obstacles(si);
+            if forces[l].0 {
+                let [b0, b1] = bands_around(band[l]);
+                (lo0[l], hi0[l], lo1[l], hi1[l]) = (b0.lo, b0.hi, b1.lo, b1.hi);
             }
+            // The distance row, with the neighbours within r_a as a bit set; itself at +∞
+            // and not in its set.
+            let row = &mut lane.dt[l * n..(l + 1) * n];
+            let close = &mut lane.close[l * words..(l + 1) * words];
+            distance_row(si, &lane.xs, &lane.ys, row, close, r_a2);
+            row[i] = f64::INFINITY;
+            close[i / 64] &= !(1u64 << (i % 64));
         }
 
-        // The distance pass, counting each lane's bands (NaN bounds count nothing).
-        let mut below0 = [0usize; BLOCK];
-        let mut upto0 = [0usize; BLOCK];
-        let mut below1 = [0usize; BLOCK];
-        let mut upto1 = [0usize; BLOCK];
-        for ((d, &x), &y) in lane.dt.iter_mut().zip(&lane.xs).zip(&lane.ys) {
-            let mut dd = [0.0; BLOCK];
-            for l in 0..BLOCK {
-                let dx = xi[l] - x;
-                let dy = yi[l] - y;
-                dd[l] = dx * dx + dy * dy;
+        // The bands: the narrow one for every sheep with an LCM, the wide one for those
+        // whose narrow band misses the k-th. `chosen`: (wide, count below the band).
+        let mut chosen = [None::<(bool, usize)>; BLOCK];
+        let mut any_lcm = false;
+        for l in 0..len {
+            if !forces[l].0 {
+                continue;
             }
-            *d = dd;
-            for l in 0..BLOCK {
-                below0[l] += usize::from(dd[l] < lo0[l]);
-                upto0[l] += usize::from(dd[l] <= hi0[l]);
-                below1[l] += usize::from(dd[l] < lo1[l]);
-                upto1[l] += usize::from(dd[l] <= hi1[l]);
+            any_lcm = true;
+            let row = &lane.dt[l * n..(l + 1) * n];
+            let w = l * words..(l + 1) * words;
+            band_sets(
+                row,
+                lo0[l],
+                hi0[l],
+                &mut lane.lt0[w.clone()],
+                &mut lane.le0[w.clone()],
+            );
+            chosen[l] =
+                band_holds(&lane.lt0[w.clone()], &lane.le0[w.clone()], k).map(|b| (false, b));
+            if chosen[l].is_none() {
+                band_sets(
+                    row,
+                    lo1[l],
+                    hi1[l],
+                    &mut lane.lt1[w.clone()],
+                    &mut lane.le1[w.clone()],
+                );
+                chosen[l] = band_holds(&lane.lt1[w.clone()], &lane.le1[w], k).map(|b| (true, b));
             }
         }
 
         let mut tau = [0.0; BLOCK];
         let mut picked = [(0u64, 0usize, None::<usize>); BLOCK];
         let mut reps = [Vec2::ZERO; BLOCK];
-        let mut any_lcm = false;
         for l in 0..len {
             let i = i0 + l;
-            // Itself: distance 0 was counted in every band's `upto` and in `below` where
-            // `0 < lo`; it is at +∞ instead.
-            lane.dt[i][l] = f64::INFINITY;
-            let bands = [
-                Band {
-                    lo: lo0[l],
-                    hi: hi0[l],
-                    below: below0[l] - usize::from(0.0 < lo0[l]),
-                    upto: upto0[l] - usize::from(0.0 <= hi0[l]),
-                },
-                Band {
-                    lo: lo1[l],
-                    hi: hi1[l],
-                    below: below1[l] - usize::from(0.0 < lo1[l]),
-                    upto: upto1[l] - usize::from(0.0 <= hi1[l]),
-                },
-            ];
-            let disturbed = forces[l].0;
-            let chosen = if disturbed {
-                bands.iter().find(|b| b.holds(k)).copied()
-            } else {
-                None
-            };
-            // One pass: the band's members and the neighbours within r_a, branch-free.
-            let (lo, hi) = chosen.map_or((f64::NAN, f64::NAN), |b| (b.lo, b.hi));
-            let (mut m, mut r) = (0, 0);
-            {
-                let (idx, near) = (&mut lane.idx[..], &mut lane.near[..]);
-                for (j, d) in lane.dt.iter().enumerate() {
-                    let d = d[l];
-                    idx[m] = j;
-                    m += usize::from((d >= lo) & (d <= hi));
-                    near[r] = j;
-                    r += usize::from((d < r_a2) & (d > 0.0));
-                }
-            }
             let si = self.sheep[i];
+            let row = &lane.dt[l * n..(l + 1) * n];
+            let w = l * words..(l + 1) * words;
+            // The repulsion: the set's members in index order (a coincident sheep, at
+            // distance 0, is skipped, as by the reference).
             let mut rep = Vec2::ZERO;
-            for &j in &lane.near[..r] {
-                rep += (si - self.sheep[j]) / lane.dt[j][l].sqrt();
-            }
+            for_each_bit(&lane.close[w.clone()], |j| {
+                let d = row[j];
+                if d > 0.0 {
+                    rep += (si - self.sheep[j]) / d.sqrt();
+                }
+            });
             reps[l] = unit(rep);
-            if !disturbed {
+            if !forces[l].0 {
                 continue;
             }
-            any_lcm = true;
-            let (tau_bits, count, tie) = if let Some(b) = chosen {
-                let (idx, sel) = (&lane.idx[..m], &mut lane.sel[..m]);
-                for (s, &j) in sel.iter_mut().zip(idx) {
-                    *s = lane.dt[j][l].to_bits();
-                }
-                let tau_bits = nth_smallest(sel, k - b.below - 1);
-                let mut count = b.below;
-                let mut ties = 0;
-                let mut tie = 0;
-                for &j in idx {
-                    let d = lane.dt[j][l].to_bits();
-                    count += usize::from(d < tau_bits);
-                    if d == tau_bits {
-                        ties += 1;
-                        tie = if ties == 1 { j } else { tie };
+            let (tau_bits, count, tie) = if let Some((wide, below)) = chosen[l] {
+                let (lt, le) = if wide {
+                    (&lane.lt1[w.clone()], &lane.le1[w])
+                } else {
+                    (&lane.lt0[w.clone()], &lane.le0[w])
+                };
+                // The members, in index order, from the bit sets.
+                let mut m = 0;
+                for (wi, (a, b)) in lt.iter().zip(le).enumerate() {
+                    let mut bits = b & !a;
+                    while bits != 0 {
+                        let j = wi * 64 + bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        lane.idx[m] = j;
+                        lane.sel[m] = row[j].to_bits();
+                        m += 1;
                     }
                 }
-                (tau_bits, count, (ties == 1).then_some(tie))
+                let idx = &lane.idx[..m];
+                let tau_bits = nth_smallest(&mut lane.sel[..m], k - below - 1);
+                let (count, tie) = below_and_tie(idx.iter().map(|&j| (j, row[j])), below, tau_bits);
+                (tau_bits, count, tie)
             } else {
-                for (s, d) in lane.sel.iter_mut().zip(&lane.dt) {
-                    *s = d[l].to_bits();
+                let sel = &mut lane.sel[..n];
+                for (s, &d) in sel.iter_mut().zip(row) {
+                    *s = d.to_bits();
                 }
-                let tau_bits = *lane.sel.select_nth_unstable(k - 1).1;
-                let count = lane.sel[..k - 1].iter().filter(|&&d| d < tau_bits).count();
+                let tau_bits = *sel.select_nth_unstable(k - 1).1;
+                let count = sel[..k - 1].iter().filter(|&&d| d < tau_bits).count();
                 (tau_bits, count, None)
             };
             tau[l] = f64::from_bits(tau_bits);
@@ -635,35 +660,28 @@ impl StepContext<'_> {
             return;
         }
 
-        // The masked sums, in index order for each lane (τ = 0 selects nothing: distances
-        // are ≥ 0). Adding +0.0 leaves a sum unchanged (it starts at +0.0 and so is never
-        // −0.0): bit for bit the reference's sum.
-        let mut sx = [0.0; BLOCK];
-        let mut sy = [0.0; BLOCK];
-        for (&s, d) in self.sheep.iter().zip(&lane.dt) {
-            for l in 0..BLOCK {
-                let near = d[l] < tau[l];
-                sx[l] += if near { s.x } else { 0.0 };
-                sy[l] += if near { s.y } else { 0.0 };
-            }
-        }
+        // The masked sums, in index order for each sheep (τ = 0, rows past `len` and sheep
+        // without an LCM select nothing: distances are ≥ 0). Adding +0.0 leaves a sum
+        // unchanged (it starts at +0.0 and so is never −0.0): bit for bit the reference's.
+        let (sx, sy) = masked_sums(self.sheep, &lane.dt, n, len, &tau);
         for l in 0..len {
             let i = i0 + l;
             let (disturbed, dog_rep, obst) = forces[l];
             let (coin, noise_u) = draws[l];
             let force = if disturbed {
                 let (tau_bits, count, tie) = picked[l];
+                let row = &lane.dt[l * n..(l + 1) * n];
                 let mut sum = Vec2::new(sx[l], sy[l]);
                 // Then the ties at τ in index order (at least one: the k-th itself).
                 match tie {
                     Some(j) if count + 1 == k => sum += self.sheep[j],
                     _ => {
                         let mut count = count;
-                        for (&s, d) in self.sheep.iter().zip(&lane.dt) {
+                        for (&s, d) in self.sheep.iter().zip(row) {
                             if count == k {
                                 break;
                             }
-                            if d[l].to_bits() == tau_bits {
+                            if d.to_bits() == tau_bits {
                                 sum += s;
                                 count += 1;
                             }
@@ -678,6 +696,102 @@ impl StepContext<'_> {
             out[l] = unit(force);
         }
     }
+}
+
+/// `1 << b` for `b < 64`, loaded (so that loops building bit sets vectorise).
+const BIT: [u64; 64] = {
+    let mut t = [0u64; 64];
+    let mut b = 0;
+    while b < 64 {
+        t[b] = 1 << b;
+        b += 1;
+    }
+    t
+};
+
+/// Squared distances from `si` to every sheep (`xs`, `ys`) into `row`, with the same
+/// arithmetic as `(s_i − s_j).length_squared()`, and the bit set (64 sheep a word) of those
+/// below `r_a2` into `close`. Branch-free, so it vectorises.
+#[inline]
+fn distance_row(si: Vec2, xs: &[f64], ys: &[f64], row: &mut [f64], close: &mut [u64], r_a2: f64) {
+    for (((r64, x64), y64), c) in row
+        .chunks_mut(64)
+        .zip(xs.chunks(64))
+        .zip(ys.chunks(64))
+        .zip(close.iter_mut())
+    {
+        let mut word = 0;
+        for (((d, &x), &y), &bit) in r64.iter_mut().zip(x64).zip(y64).zip(&BIT) {
+            let dx = si.x - x;
+            let dy = si.y - y;
+            let dd = dx * dx + dy * dy;
+            *d = dd;
+            word |= bit & 0u64.wrapping_sub(u64::from(dd < r_a2));
+        }
+        *c = word;
+    }
+}
+
+/// The bit sets (64 sheep a word) of the squared distances in `row` below `lo` and up to
+/// `hi`. Branch-free and vectorised.
+#[inline]
+fn band_sets(row: &[f64], lo: f64, hi: f64, lt: &mut [u64], le: &mut [u64]) {
+    for ((r64, a), b) in row.chunks(64).zip(lt.iter_mut()).zip(le.iter_mut()) {
+        let (mut wa, mut wb) = (0, 0);
+        for (&d, &bit) in r64.iter().zip(&BIT) {
+            wa |= bit & 0u64.wrapping_sub(u64::from(d < lo));
+            wb |= bit & 0u64.wrapping_sub(u64::from(d <= hi));
+        }
+        (*a, *b) = (wa, wb);
+    }
+}
+
+/// How many distances are below a band (bit sets `lt`, `le` from [`band_sets`]), if the
+/// band holds the `k`-th.
+#[inline]
+fn band_holds(lt: &[u64], le: &[u64], k: usize) -> Option<usize> {
+    let below: usize = lt.iter().map(|w| w.count_ones() as usize).sum();
+    let upto: usize = le.iter().map(|w| w.count_ones() as usize).sum();
+    (below < k && k <= upto).then_some(below)
+}
+
+/// Calls `f` with the index of every set bit of `set` (64 a word), in increasing order.
+#[inline]
+fn for_each_bit(set: &[u64], mut f: impl FnMut(usize)) {
+    for (w, &word) in set.iter().enumerate() {
+        let mut bits = word;
+        while bits != 0 {
+            f(w * 64 + bits.trailing_zeros() as usize);
+            bits &= bits - 1;
+        }
+    }
+}
+
+/// Per row `l < len` of `dt` (rows of `n`), the sums of the x and of the y coordinates of the
+/// sheep whose distance is below `tau[l]`, each in index order; the rows side by side, so
+/// their chains of additions overlap.
+#[inline]
+fn masked_sums(
+    sheep: &[Vec2],
+    dt: &[f64],
+    n: usize,
+    len: usize,
+    tau: &[f64; BLOCK],
+) -> ([f64; BLOCK], [f64; BLOCK]) {
+    let mut sx = [0.0; BLOCK];
+    let mut sy = [0.0; BLOCK];
+    // Rows past `len` (a block at the end) repeat row 0 with τ = 0: they select nothing.
+    let row = |l: usize| &dt[if l < len { l } else { 0 } * n..][..n];
+    let (r0, r1, r2, r3) = (row(0), row(1), row(2), row(3));
+    for ((((&s, &d0), &d1), &d2), &d3) in sheep.iter().zip(r0).zip(r1).zip(r2).zip(r3) {
+        let d = [d0, d1, d2, d3];
+        for l in 0..BLOCK {
+            let near = d[l] < tau[l];
+            sx[l] += if near { s.x } else { 0.0 };
+            sy[l] += if near { s.y } else { 0.0 };
+        }
+    }
+    (sx, sy)
 }
 
 impl StepContext<'_> {
