@@ -352,7 +352,7 @@ fn bands_around((t, w): (f64, f64)) -> [Band; 2] {
 
 /// Flocks of at least this many sheep update their sheep in parallel (rayon's current pool,
 /// with the `parallel` feature, when the pool has more than one thread). Below it the serial
-/// loop is faster: a step at N = 100 takes ≈ 40 µs, of the order of rayon's fork-join cost
+/// loop is faster: a step at N = 100 takes ≈ 35–40 µs, of the order of rayon's fork-join cost
 /// over a few chunks. The result is the same bits either way (each sheep's heading depends
 /// only on the start-of-step state and its own two draws, drawn in index order first).
 pub const PARALLEL_MIN_SHEEP: usize = 512;
@@ -512,15 +512,25 @@ impl StepContext<'_> {
     /// [`BLOCK`]), bit for bit those of [`heading`](Self::heading) (proptest
     /// `block_path_matches_the_reference`).
     ///
-    /// Why (measured, `flock/step_n100` and `flock_step/100`): the reference's masked LCM
-    /// sum is one chain of `N` dependent additions per sheep (kept in index order for bit
-    /// identity), and its compaction of the band and its repulsion test branch per pair of
-    /// sheep. Here [`BLOCK`] sheep go through each pass together: distances (one row per
-    /// sheep, vectorised over the others) with the neighbours within `r_a` as a bit set; the
-    /// bands as bit sets (two comparisons per pair, vectorised; the counts are popcounts), so
-    /// a band's few members are read off the set instead of compacted from a pass over all;
+    /// Why (measured 2026-12-22 on the shared 2-core machine, A/B in the same minutes):
+    /// the reference's masked LCM sum is one chain of `N` dependent additions per sheep
+    /// (kept in index order for bit identity), and its second pass tests the repulsion range
+    /// with a branch and compacts the band per pair of sheep. Here [`BLOCK`] sheep go
+    /// through each pass together: distances (one row per sheep, vectorised over the
+    /// others) with the neighbours within `r_a` as a bit set (64 sheep a word); the bands
+    /// as bit sets (two comparisons per pair, vectorised; the counts are popcounts), so a
+    /// band's few members are read off the set instead of compacted from a pass over all;
     /// and one masked-sum pass for the block, whose [`BLOCK`] × 2 independent chains of
-    /// additions overlap. Each sheep's sum is still its own sum in index order.
+    /// additions overlap. Each sheep's sum is still its own sum in index order. CPU time
+    /// (`perf stat -e task-clock`, 3000 steps of `examples/throughput.rs` at N = 100,
+    /// alternating with the reference): 139–143 ms against 163–183 ms (−15 %); blocks of
+    /// 2 sheep: 145–147 ms, of 8: 139 ms. Instructions (`flock/step_n100`): 0.50 M per step
+    /// (the reference 0.56 M), 0.48 M against 0.59 M per step at steps 20–22. Tried and not
+    /// kept: one sheep at a time with the same bit sets and the LCM summed over the set
+    /// below `τ` (`k` additions instead of `N`): 0.49 M instructions but no faster than the
+    /// reference (the chain again, and the bit loops' exits mispredict); blocks with the
+    /// distances stored pair-major (`[f64; 4]` per sheep) and counted or compacted in the
+    /// same passes: 0.54–0.74 M (the counters and bit sets of four sheep spill registers).
     #[inline(always)]
     fn headings_block(
         &self,
@@ -781,12 +791,11 @@ fn masked_sums(
     let mut sx = [0.0; BLOCK];
     let mut sy = [0.0; BLOCK];
     // Rows past `len` (a block at the end) repeat row 0 with τ = 0: they select nothing.
-    let row = |l: usize| &dt[if l < len { l } else { 0 } * n..][..n];
-    let (r0, r1, r2, r3) = (row(0), row(1), row(2), row(3));
-    for ((((&s, &d0), &d1), &d2), &d3) in sheep.iter().zip(r0).zip(r1).zip(r2).zip(r3) {
-        let d = [d0, d1, d2, d3];
+    let rows: [&[f64]; BLOCK] =
+        std::array::from_fn(|l| &dt[if l < len { l } else { 0 } * n..][..n]);
+    for (j, &s) in sheep[..n].iter().enumerate() {
         for l in 0..BLOCK {
-            let near = d[l] < tau[l];
+            let near = rows[l][j] < tau[l];
             sx[l] += if near { s.x } else { 0.0 };
             sy[l] += if near { s.y } else { 0.0 };
         }
@@ -1081,6 +1090,9 @@ mod tests {
         }
     }
 
+    /// One step's headings and the band hints after it.
+    type StepResult = (Vec<Vec2>, Vec<(f64, f64)>);
+
     /// One step's headings of `sheep` on both exact paths, from the same draws and hints.
     fn both_paths(
         params: &ModelParams,
@@ -1090,7 +1102,7 @@ mod tests {
         obstacles: &[Circle],
         hints: &[(f64, f64)],
         seed: u64,
-    ) -> [(Vec<Vec2>, Vec<(f64, f64)>); 2] {
+    ) -> [StepResult; 2] {
         use rand::SeedableRng;
         [ExactPath::Block, ExactPath::Reference].map(|path| {
             let mut rng = ChaCha8Rng::seed_from_u64(seed);
