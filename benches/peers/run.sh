@@ -46,11 +46,12 @@ export_tree() {
     fi
 }
 
-# Wall-clock seconds of a command (the whole process), its output discarded.
+# Wall-clock seconds of a command (the whole process); its output goes to $OUT.
+OUT=/dev/null
 wall() {
     local t0 t1
     t0=$(date +%s.%N)
-    "$@" > /dev/null 2>&1
+    "$@" > "$OUT" 2>&1
     t1=$(date +%s.%N)
     echo "$t1 - $t0" | bc -l
 }
@@ -93,7 +94,7 @@ src, dst, n, steps = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]
 tree = ET.parse(src)
 side = int(math.ceil(2 * math.sqrt(n)))
 values = {
-    "RandomSeed": 1, "Visualisation": 0, "FieldWidth": 2000, "x": 1000, "y": 1800,
+    "RandomSeed": 1, "Visualisation": 0, "FieldWidth": 2000, "x": 1990, "y": 1990,
     "PaddockON": 0, "GoalRadius": 10, "DrivingPositionEq": 0, "CollectingPositionEq": 0,
     "fNequation": 0, "StallingON": 1, "StallingDistance": 6, "CircularPathPlanningON": 0,
     "SheepNeignborhoodSelection": 0, "ForceRegulated": 0, "N": n, "M": 1, "R_pi_beta": 65,
@@ -150,7 +151,12 @@ for N in $SIZES; do
         for f in OutPutData.csv OutPutDataHeader.csv RunConfigurationSaved.txt CompletionTimeOnly.txt StaticObstaclesOutputFile.csv; do
             ln -sf /dev/null "$WORK/elfiqi/run/cfg${N}_$f"
         done
-        row "El-Fiqi C++" "$N" "$steps" "$(cd "$WORK/elfiqi/run" && wall "$ELFIQI_BIN" "cfg$N.xml")" \
+        OUT=$WORK/elfiqi/run/stdout$N.txt
+        secs=$(cd "$WORK/elfiqi/run" && wall "$ELFIQI_BIN" "cfg$N.xml")
+        OUT=/dev/null
+        # It prints one '*' per step: the steps it really ran (it stops early at the goal).
+        ran=$(tr -cd '*' < "$WORK/elfiqi/run/stdout$N.txt" | wc -c)
+        row "El-Fiqi C++" "$N" "$ran" "$secs" \
             "Hebaelfiqi/Shepherding $(cat "$WORK/elfiqi/.commit"), g++ -O2, n = ceil(0.6 N)"
     fi
     if [ -n "$GYM_PY" ]; then
