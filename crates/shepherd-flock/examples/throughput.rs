@@ -1,7 +1,8 @@
 //! Whole-process throughput of the exact step: `throughput N STEPS [SEED]` spawns `N` sheep
 //! uniform in a square of side `2·√N` (the benchmarks' scene, `n = ⌈0.6·N⌉` neighbours, one
 //! UNSWDST dog 10 beyond the flock's edge, goal 150 away, no obstacles), runs `STEPS` steps
-//! (no success check ends it) and prints `N`, steps, seconds and sheep-steps per second. The
+//! (no success check ends it) and prints `N`, steps, seconds, sheep-steps per second and the
+//! final centre of mass (shortest round-trip digits: equal bits print equal). The
 //! peer comparison (`benches/peers/run.sh`) runs it beside the other simulators.
 //!
 //! `cargo run --release -p shepherd-flock --example throughput -- 100 20000`
@@ -46,7 +47,7 @@ fn main() {
     let secs = start.elapsed().as_secs_f64();
     let gcm = sim.sheep().iter().copied().sum::<Vec2>() / n as f64;
     println!(
-        "N={n} steps={steps} seconds={secs:.4} sheep_steps_per_s={:.0} gcm=({:.6},{:.6})",
+        "N={n} steps={steps} seconds={secs:.4} sheep_steps_per_s={:.0} gcm=({:?},{:?})",
         (n as u64 * steps) as f64 / secs,
         gcm.x,
         gcm.y

@@ -524,7 +524,7 @@ impl StepContext<'_> {
     /// additions overlap. Each sheep's sum is still its own sum in index order. CPU time
     /// (`perf stat -e task-clock`, 3000 steps of `examples/throughput.rs` at N = 100,
     /// alternating with the reference): 139–143 ms against 163–183 ms (−15 %); blocks of
-    /// 2 sheep: 145–147 ms, of 8: 139 ms. Instructions (`flock/step_n100`): 0.50 M per step
+    /// 2 sheep: 145–147 ms, of 8: 139 ms. Instructions (`flock/step_n100`): 0.51 M per step
     /// (the reference 0.56 M), 0.48 M against 0.59 M per step at steps 20–22. Tried and not
     /// kept: one sheep at a time with the same bit sets and the LCM summed over the set
     /// below `τ` (`k` additions instead of `N`): 0.49 M instructions but no faster than the
