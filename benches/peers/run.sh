@@ -10,7 +10,7 @@
 # shepherding library; default: the snapshot `fetch` puts at
 # /work/.mirror/Hebaelfiqi+Shepherding/repo). SHEPHERD_GYM_GIT_DIR: one of
 # github.com/buntyke/shepherd_gym (default /work/.mirror/buntyke+shepherd_gym/repo). Either
-# may also be a plain clone (`git clone URL DIR`). Needs g++, python3 (a venv with numpy
+# may also be a plain clone (`git clone URL DIR`). Needs g++, bc, python3 (a venv with numpy
 # and matplotlib is made for shepherd_gym) and cargo. Environment: PEERS_WORK (scratch
 # folder, default /tmp/shepherd-peers), SIZES (default "100 1000"), and the steps per run
 # OURS_STEPS_<N>, ELFIQI_STEPS_<N>, GYM_STEPS_<N> (defaults below).
