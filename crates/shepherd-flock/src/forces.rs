@@ -45,6 +45,18 @@ struct Lane {
     sel: Vec<u64>,
     /// The indices of the sheep in the band (in index order).
     idx: Vec<usize>,
+    /// The block path's squared distances: row `l` (`dt[l·N + j]`) from the block's sheep
+    /// `l` to sheep `j` (itself: +∞).
+    dt: Vec<f64>,
+    /// The block path's bit sets (64 sheep a word, one row of words per block sheep): the
+    /// sheep below its narrow band, those up to its top, ...
+    lt0: Vec<u64>,
+    le0: Vec<u64>,
+    /// ... the same for its wide band ...
+    lt1: Vec<u64>,
+    le1: Vec<u64>,
+    /// ... and the sheep closer than `r_a` (itself excluded).
+    close: Vec<u64>,
 }
 
 /// Counts of the squared distances below a band `[lo, hi]` and up to its top.
@@ -97,6 +109,12 @@ impl Lane {
             d2: Vec::with_capacity(n),
             sel: Vec::with_capacity(n),
             idx: Vec::with_capacity(n),
+            dt: Vec::with_capacity(BLOCK * n),
+            lt0: Vec::with_capacity(n.div_ceil(64)),
+            le0: Vec::with_capacity(n.div_ceil(64)),
+            lt1: Vec::with_capacity(n.div_ceil(64)),
+            le1: Vec::with_capacity(n.div_ceil(64)),
+            close: Vec::with_capacity(n.div_ceil(64)),
         }
     }
 
@@ -249,17 +267,7 @@ impl Lane {
             (rep, tau_bits, count, None)
         };
         let tau = f64::from_bits(tau_bits);
-
-        // Next band: centred on τ, twice as wide as this step's change (at least BAND_MIN,
-        // shrinking at most by half per step).
-        let (t, w) = *band;
-        let t_new = tau.sqrt();
-        let change = (t_new - t).abs();
-        *band = if change.is_finite() {
-            (t_new, (2.0 * change).max(0.5 * w).max(BAND_MIN))
-        } else {
-            (t_new, BAND_MIN)
-        };
+        next_band(band, tau);
 
         // Branch-free masked sum, in index order: adding ±0.0 leaves the sum unchanged (it
         // starts at +0.0 and so can never become −0.0), so this is bit for bit the sum of the
@@ -289,6 +297,43 @@ impl Lane {
     }
 }
 
+/// Over a band's members `(index, squared distance)` in index order: `below` plus how many
+/// are below `τ` (bits `tau_bits`), and the index at `τ` if only one is there.
+#[inline]
+fn below_and_tie(
+    members: impl Iterator<Item = (usize, f64)>,
+    below: usize,
+    tau_bits: u64,
+) -> (usize, Option<usize>) {
+    let mut count = below;
+    let mut ties = 0;
+    let mut tie = 0;
+    for (j, d) in members {
+        let d = d.to_bits();
+        count += usize::from(d < tau_bits);
+        if d == tau_bits {
+            ties += 1;
+            tie = if ties == 1 { j } else { tie };
+        }
+    }
+    (count, (ties == 1).then_some(tie))
+}
+
+/// The band hint after a selection found the `k`-th squared distance `tau`: centred on `√τ`,
+/// twice as wide as this step's change (at least [`BAND_MIN`], shrinking at most by half per
+/// step).
+#[inline]
+fn next_band(band: &mut (f64, f64), tau: f64) {
+    let (t, w) = *band;
+    let t_new = tau.sqrt();
+    let change = (t_new - t).abs();
+    *band = if change.is_finite() {
+        (t_new, (2.0 * change).max(0.5 * w).max(BAND_MIN))
+    } else {
+        (t_new, BAND_MIN)
+    };
+}
+
 /// The two bands (squared) tried for the `k`-th distance of a sheep whose last one was `t`
 /// with half-width `w`: `t ± w` and `t ± 4w` (bounds NaN, holding nothing, if `t` is NaN).
 fn bands_around((t, w): (f64, f64)) -> [Band; 2] {
@@ -307,7 +352,7 @@ fn bands_around((t, w): (f64, f64)) -> [Band; 2] {
 
 /// Flocks of at least this many sheep update their sheep in parallel (rayon's current pool,
 /// with the `parallel` feature, when the pool has more than one thread). Below it the serial
-/// loop is faster: a step at N = 100 takes ≈ 40 µs, of the order of rayon's fork-join cost
+/// loop is faster: a step at N = 100 takes ≈ 35–40 µs, of the order of rayon's fork-join cost
 /// over a few chunks. The result is the same bits either way (each sheep's heading depends
 /// only on the start-of-step state and its own two draws, drawn in index order first).
 pub const PARALLEL_MIN_SHEEP: usize = 512;
@@ -433,6 +478,331 @@ impl StepContext<'_> {
     }
 }
 
+/// Sheep updated side by side by the block path ([`StepContext::headings_block`]).
+const BLOCK: usize = 4;
+
+/// Band members above which the selection in a band uses `select_nth_unstable` instead of an
+/// insertion sort.
+const SMALL_SELECT: usize = 24;
+
+/// The `r`-th smallest (from 0) of `v` (IEEE bit patterns of non-negative values): an
+/// insertion sort for the few members of a band, the standard selection above
+/// [`SMALL_SELECT`]. Either gives the same value (a value, not a position, is returned).
+#[inline]
+fn nth_smallest(v: &mut [u64], r: usize) -> u64 {
+    if v.len() <= SMALL_SELECT {
+        for a in 1..v.len() {
+            let x = v[a];
+            let mut b = a;
+            while b > 0 && v[b - 1] > x {
+                v[b] = v[b - 1];
+                b -= 1;
+            }
+            v[b] = x;
+        }
+        v[r]
+    } else {
+        *v.select_nth_unstable(r).1
+    }
+}
+
+impl StepContext<'_> {
+    /// The fast path of [`heading`](Self::heading) (the reference) for the general LCM
+    /// (`1 ≤ k < N − 1`): the next headings of sheep `i0 .. i0 + out.len()` (at most
+    /// [`BLOCK`]), bit for bit those of [`heading`](Self::heading) (proptest
+    /// `block_path_matches_the_reference`).
+    ///
+    /// Why (measured 2026-12-22 on the shared 2-core machine, A/B in the same minutes):
+    /// the reference's masked LCM sum is one chain of `N` dependent additions per sheep
+    /// (kept in index order for bit identity), and its second pass tests the repulsion range
+    /// with a branch and compacts the band per pair of sheep. Here [`BLOCK`] sheep go
+    /// through each pass together: distances (one row per sheep, vectorised over the
+    /// others) with the neighbours within `r_a` as a bit set (64 sheep a word); the bands
+    /// as bit sets (two comparisons per pair, vectorised; the counts are popcounts), so a
+    /// band's few members are read off the set instead of compacted from a pass over all;
+    /// and one masked-sum pass for the block, whose [`BLOCK`] × 2 independent chains of
+    /// additions overlap. Each sheep's sum is still its own sum in index order. CPU time
+    /// (`perf stat -e task-clock`, 3000 steps of `examples/throughput.rs` at N = 100,
+    /// alternating with the reference): 139–143 ms against 163–183 ms (−15 %); blocks of
+    /// 2 sheep: 145–147 ms, of 8: 139 ms. Instructions (`flock/step_n100`): 0.51 M per step
+    /// (the reference 0.56 M), 0.48 M against 0.59 M per step at steps 20–22. Tried and not
+    /// kept: one sheep at a time with the same bit sets and the LCM summed over the set
+    /// below `τ` (`k` additions instead of `N`): 0.49 M instructions but no faster than the
+    /// reference (the chain again, and the bit loops' exits mispredict); blocks with the
+    /// distances stored pair-major (`[f64; 4]` per sheep) and counted or compacted in the
+    /// same passes: 0.54–0.74 M (the counters and bit sets of four sheep spill registers).
+    #[inline(always)]
+    fn headings_block(
+        &self,
+        i0: usize,
+        draws: &[(f64, f64)],
+        lane: &mut Lane,
+        band: &mut [(f64, f64)],
+        out: &mut [Vec2],
+    ) {
+        let len = out.len();
+        debug_assert!((1..=BLOCK).contains(&len));
+        let (k, r_a2) = (self.k, self.r_a2);
+        let n = self.sheep.len();
+        let words = n.div_ceil(64);
+        let mut lo0 = [f64::NAN; BLOCK];
+        let mut hi0 = [f64::NAN; BLOCK];
+        let mut lo1 = [f64::NAN; BLOCK];
+        let mut hi1 = [f64::NAN; BLOCK];
+        let mut forces = [(false, Vec2::ZERO, Vec2::ZERO); BLOCK];
+        lane.dt.resize(BLOCK * n, 0.0);
+        lane.close.resize(BLOCK * words, 0);
+        lane.lt0.resize(BLOCK * words, 0);
+        lane.le0.resize(BLOCK * words, 0);
+        lane.lt1.resize(BLOCK * words, 0);
+        lane.le1.resize(BLOCK * words, 0);
+        for l in 0..len {
+            let i = i0 + l;
+            let si = self.sheep[i];
+            forces[l] = self.dogs_and_obstacles(si);
+            if forces[l].0 {
+                let [b0, b1] = bands_around(band[l]);
+                (lo0[l], hi0[l], lo1[l], hi1[l]) = (b0.lo, b0.hi, b1.lo, b1.hi);
+            }
+            // The distance row, with the neighbours within r_a as a bit set; itself at +∞
+            // and not in its set.
+            let row = &mut lane.dt[l * n..(l + 1) * n];
+            let close = &mut lane.close[l * words..(l + 1) * words];
+            distance_row(si, &lane.xs, &lane.ys, row, close, r_a2);
+            row[i] = f64::INFINITY;
+            close[i / 64] &= !(1u64 << (i % 64));
+        }
+
+        // The bands: the narrow one for every sheep with an LCM, the wide one for those
+        // whose narrow band misses the k-th. `chosen`: (wide, count below the band).
+        let mut chosen = [None::<(bool, usize)>; BLOCK];
+        let mut any_lcm = false;
+        for l in 0..len {
+            if !forces[l].0 {
+                continue;
+            }
+            any_lcm = true;
+            let row = &lane.dt[l * n..(l + 1) * n];
+            let w = l * words..(l + 1) * words;
+            band_sets(
+                row,
+                lo0[l],
+                hi0[l],
+                &mut lane.lt0[w.clone()],
+                &mut lane.le0[w.clone()],
+            );
+            chosen[l] =
+                band_holds(&lane.lt0[w.clone()], &lane.le0[w.clone()], k).map(|b| (false, b));
+            if chosen[l].is_none() {
+                band_sets(
+                    row,
+                    lo1[l],
+                    hi1[l],
+                    &mut lane.lt1[w.clone()],
+                    &mut lane.le1[w.clone()],
+                );
+                chosen[l] = band_holds(&lane.lt1[w.clone()], &lane.le1[w], k).map(|b| (true, b));
+            }
+        }
+
+        let mut tau = [0.0; BLOCK];
+        let mut picked = [(0u64, 0usize, None::<usize>); BLOCK];
+        let mut reps = [Vec2::ZERO; BLOCK];
+        for l in 0..len {
+            let i = i0 + l;
+            let si = self.sheep[i];
+            let row = &lane.dt[l * n..(l + 1) * n];
+            let w = l * words..(l + 1) * words;
+            // The repulsion: the set's members in index order (a coincident sheep, at
+            // distance 0, is skipped, as by the reference).
+            let mut rep = Vec2::ZERO;
+            for_each_bit(&lane.close[w.clone()], |j| {
+                let d = row[j];
+                if d > 0.0 {
+                    rep += (si - self.sheep[j]) / d.sqrt();
+                }
+            });
+            reps[l] = unit(rep);
+            if !forces[l].0 {
+                continue;
+            }
+            let (tau_bits, count, tie) = if let Some((wide, below)) = chosen[l] {
+                let (lt, le) = if wide {
+                    (&lane.lt1[w.clone()], &lane.le1[w])
+                } else {
+                    (&lane.lt0[w.clone()], &lane.le0[w])
+                };
+                // The members, in index order, from the bit sets.
+                let mut m = 0;
+                for (wi, (a, b)) in lt.iter().zip(le).enumerate() {
+                    let mut bits = b & !a;
+                    while bits != 0 {
+                        let j = wi * 64 + bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        lane.idx[m] = j;
+                        lane.sel[m] = row[j].to_bits();
+                        m += 1;
+                    }
+                }
+                let idx = &lane.idx[..m];
+                let tau_bits = nth_smallest(&mut lane.sel[..m], k - below - 1);
+                let (count, tie) = below_and_tie(idx.iter().map(|&j| (j, row[j])), below, tau_bits);
+                (tau_bits, count, tie)
+            } else {
+                let sel = &mut lane.sel[..n];
+                for (s, &d) in sel.iter_mut().zip(row) {
+                    *s = d.to_bits();
+                }
+                let tau_bits = *sel.select_nth_unstable(k - 1).1;
+                let count = sel[..k - 1].iter().filter(|&&d| d < tau_bits).count();
+                (tau_bits, count, None)
+            };
+            tau[l] = f64::from_bits(tau_bits);
+            picked[l] = (tau_bits, count, tie);
+            next_band(&mut band[l], tau[l]);
+        }
+        if !any_lcm {
+            for l in 0..len {
+                let (_, _, obst) = forces[l];
+                let (coin, noise_u) = draws[l];
+                out[l] = unit(self.grazing_force(coin, noise_u, reps[l], obst));
+            }
+            return;
+        }
+
+        // The masked sums, in index order for each sheep (τ = 0, rows past `len` and sheep
+        // without an LCM select nothing: distances are ≥ 0). Adding +0.0 leaves a sum
+        // unchanged (it starts at +0.0 and so is never −0.0): bit for bit the reference's.
+        let (sx, sy) = masked_sums(self.sheep, &lane.dt, n, len, &tau);
+        for l in 0..len {
+            let i = i0 + l;
+            let (disturbed, dog_rep, obst) = forces[l];
+            let (coin, noise_u) = draws[l];
+            let force = if disturbed {
+                let (tau_bits, count, tie) = picked[l];
+                let row = &lane.dt[l * n..(l + 1) * n];
+                let mut sum = Vec2::new(sx[l], sy[l]);
+                // Then the ties at τ in index order (at least one: the k-th itself).
+                match tie {
+                    Some(j) if count + 1 == k => sum += self.sheep[j],
+                    _ => {
+                        let mut count = count;
+                        for (&s, d) in self.sheep.iter().zip(row) {
+                            if count == k {
+                                break;
+                            }
+                            if d.to_bits() == tau_bits {
+                                sum += s;
+                                count += 1;
+                            }
+                        }
+                    }
+                }
+                let lcm = sum / k as f64;
+                self.disturbed_force(i, lcm, reps[l], dog_rep, noise_u, obst)
+            } else {
+                self.grazing_force(coin, noise_u, reps[l], obst)
+            };
+            out[l] = unit(force);
+        }
+    }
+}
+
+/// `1 << b` for `b < 64`, loaded (so that loops building bit sets vectorise).
+const BIT: [u64; 64] = {
+    let mut t = [0u64; 64];
+    let mut b = 0;
+    while b < 64 {
+        t[b] = 1 << b;
+        b += 1;
+    }
+    t
+};
+
+/// Squared distances from `si` to every sheep (`xs`, `ys`) into `row`, with the same
+/// arithmetic as `(s_i − s_j).length_squared()`, and the bit set (64 sheep a word) of those
+/// below `r_a2` into `close`. Branch-free, so it vectorises.
+#[inline]
+fn distance_row(si: Vec2, xs: &[f64], ys: &[f64], row: &mut [f64], close: &mut [u64], r_a2: f64) {
+    for (((r64, x64), y64), c) in row
+        .chunks_mut(64)
+        .zip(xs.chunks(64))
+        .zip(ys.chunks(64))
+        .zip(close.iter_mut())
+    {
+        let mut word = 0;
+        for (((d, &x), &y), &bit) in r64.iter_mut().zip(x64).zip(y64).zip(&BIT) {
+            let dx = si.x - x;
+            let dy = si.y - y;
+            let dd = dx * dx + dy * dy;
+            *d = dd;
+            word |= bit & 0u64.wrapping_sub(u64::from(dd < r_a2));
+        }
+        *c = word;
+    }
+}
+
+/// The bit sets (64 sheep a word) of the squared distances in `row` below `lo` and up to
+/// `hi`. Branch-free and vectorised.
+#[inline]
+fn band_sets(row: &[f64], lo: f64, hi: f64, lt: &mut [u64], le: &mut [u64]) {
+    for ((r64, a), b) in row.chunks(64).zip(lt.iter_mut()).zip(le.iter_mut()) {
+        let (mut wa, mut wb) = (0, 0);
+        for (&d, &bit) in r64.iter().zip(&BIT) {
+            wa |= bit & 0u64.wrapping_sub(u64::from(d < lo));
+            wb |= bit & 0u64.wrapping_sub(u64::from(d <= hi));
+        }
+        (*a, *b) = (wa, wb);
+    }
+}
+
+/// How many distances are below a band (bit sets `lt`, `le` from [`band_sets`]), if the
+/// band holds the `k`-th.
+#[inline]
+fn band_holds(lt: &[u64], le: &[u64], k: usize) -> Option<usize> {
+    let below: usize = lt.iter().map(|w| w.count_ones() as usize).sum();
+    let upto: usize = le.iter().map(|w| w.count_ones() as usize).sum();
+    (below < k && k <= upto).then_some(below)
+}
+
+/// Calls `f` with the index of every set bit of `set` (64 a word), in increasing order.
+#[inline]
+fn for_each_bit(set: &[u64], mut f: impl FnMut(usize)) {
+    for (w, &word) in set.iter().enumerate() {
+        let mut bits = word;
+        while bits != 0 {
+            f(w * 64 + bits.trailing_zeros() as usize);
+            bits &= bits - 1;
+        }
+    }
+}
+
+/// Per row `l < len` of `dt` (rows of `n`), the sums of the x and of the y coordinates of the
+/// sheep whose distance is below `tau[l]`, each in index order; the rows side by side, so
+/// their chains of additions overlap.
+#[inline]
+fn masked_sums(
+    sheep: &[Vec2],
+    dt: &[f64],
+    n: usize,
+    len: usize,
+    tau: &[f64; BLOCK],
+) -> ([f64; BLOCK], [f64; BLOCK]) {
+    let mut sx = [0.0; BLOCK];
+    let mut sy = [0.0; BLOCK];
+    // Rows past `len` (a block at the end) repeat row 0 with τ = 0: they select nothing.
+    let rows: [&[f64]; BLOCK] =
+        std::array::from_fn(|l| &dt[if l < len { l } else { 0 } * n..][..n]);
+    for (j, &s) in sheep[..n].iter().enumerate() {
+        for l in 0..BLOCK {
+            let near = rows[l][j] < tau[l];
+            sx[l] += if near { s.x } else { 0.0 };
+            sy[l] += if near { s.y } else { 0.0 };
+        }
+    }
+    (sx, sy)
+}
+
 impl StepContext<'_> {
     /// [`heading`](Self::heading) with [`NeighbourSearch::Tree`]: the repulsion from the
     /// sheep the tree finds within `r_a`, the LCM from [`AggregateTree::lcm`] (`hint`: the
@@ -489,6 +859,32 @@ pub(crate) fn sheep_headings(
     scratch: &mut SheepScratch,
     out: &mut [Vec2],
 ) {
+    sheep_headings_on(
+        params,
+        sheep,
+        headings,
+        dogs,
+        obstacles,
+        rng,
+        scratch,
+        out,
+        ExactPath::Block,
+    );
+}
+
+/// [`sheep_headings`] on the given [`ExactPath`].
+#[allow(clippy::too_many_arguments)]
+fn sheep_headings_on(
+    params: &ModelParams,
+    sheep: &[Vec2],
+    headings: &[Vec2],
+    dogs: &[Vec2],
+    obstacles: &[Circle],
+    rng: &mut ChaCha8Rng,
+    scratch: &mut SheepScratch,
+    out: &mut [Vec2],
+    path: ExactPath,
+) {
     let n = sheep.len();
     let k = params.neighbours.count(n);
     let all_others = k + 1 == n;
@@ -533,17 +929,49 @@ pub(crate) fn sheep_headings(
     }
     #[cfg(feature = "parallel")]
     if n >= PARALLEL_MIN_SHEEP && rayon::current_num_threads() > 1 {
-        return parallel_headings(&ctx, draws, band, lanes, out);
+        return parallel_headings(&ctx, draws, band, lanes, out, path);
     }
     let lane = &mut lanes[0];
     lane.load(sheep);
-    for (i, ((next, &draw), b)) in out
-        .iter_mut()
-        .zip(draws.iter())
-        .zip(band.iter_mut())
-        .enumerate()
-    {
-        *next = ctx.heading(i, draw, lane, b);
+    headings_range(&ctx, 0, draws, band, lane, out, path);
+}
+
+/// Which code computes the exact neighbour search's headings: the block path
+/// ([`StepContext::headings_block`], the default) or the per-sheep reference
+/// ([`StepContext::heading`]; the same bits).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum ExactPath {
+    Block,
+    #[cfg_attr(not(test), allow(dead_code))]
+    Reference,
+}
+
+/// The headings of sheep `first .. first + out.len()` into `out` (`band`: their hints), with
+/// `lane` loaded with the positions: by blocks of [`BLOCK`] sheep for the general LCM on the
+/// block path, sheep by sheep otherwise.
+fn headings_range(
+    ctx: &StepContext<'_>,
+    first: usize,
+    draws: &[(f64, f64)],
+    band: &mut [(f64, f64)],
+    lane: &mut Lane,
+    out: &mut [Vec2],
+    path: ExactPath,
+) {
+    if path == ExactPath::Block && ctx.k > 0 && !ctx.all_others {
+        for (c, (out, band)) in out
+            .chunks_mut(BLOCK)
+            .zip(band.chunks_mut(BLOCK))
+            .enumerate()
+        {
+            let i0 = first + c * BLOCK;
+            ctx.headings_block(i0, &draws[i0..i0 + out.len()], lane, band, out);
+        }
+        return;
+    }
+    for (t, (next, b)) in out.iter_mut().zip(band.iter_mut()).enumerate() {
+        let i = first + t;
+        *next = ctx.heading(i, draws[i], lane, b);
     }
 }
 
@@ -584,6 +1012,7 @@ fn parallel_headings(
     band: &mut [(f64, f64)],
     lanes: &mut Vec<Lane>,
     out: &mut [Vec2],
+    path: ExactPath,
 ) {
     use rayon::prelude::*;
     let n = ctx.sheep.len();
@@ -598,11 +1027,7 @@ fn parallel_headings(
         .enumerate()
         .for_each(|(c, ((out, band), lane))| {
             lane.load(ctx.sheep);
-            let first = c * chunk;
-            for (t, (next, b)) in out.iter_mut().zip(band.iter_mut()).enumerate() {
-                let i = first + t;
-                *next = ctx.heading(i, draws[i], lane, b);
-            }
+            headings_range(ctx, c * chunk, draws, band, lane, out, path);
         });
 }
 
@@ -665,7 +1090,87 @@ mod tests {
         }
     }
 
+    /// One step's headings and the band hints after it.
+    type StepResult = (Vec<Vec2>, Vec<(f64, f64)>);
+
+    /// One step's headings of `sheep` on both exact paths, from the same draws and hints.
+    fn both_paths(
+        params: &ModelParams,
+        sheep: &[Vec2],
+        headings: &[Vec2],
+        dogs: &[Vec2],
+        obstacles: &[Circle],
+        hints: &[(f64, f64)],
+        seed: u64,
+    ) -> [StepResult; 2] {
+        use rand::SeedableRng;
+        [ExactPath::Block, ExactPath::Reference].map(|path| {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut scratch = SheepScratch::with_capacity(sheep.len());
+            scratch.band = hints.to_vec();
+            let mut out = vec![Vec2::ZERO; sheep.len()];
+            sheep_headings_on(
+                params,
+                sheep,
+                headings,
+                dogs,
+                obstacles,
+                &mut rng,
+                &mut scratch,
+                &mut out,
+                path,
+            );
+            (out, scratch.band)
+        })
+    }
+
+    fn bits(v: &[Vec2]) -> Vec<(u64, u64)> {
+        v.iter().map(|p| (p.x.to_bits(), p.y.to_bits())).collect()
+    }
+
     proptest! {
+        /// The block path gives the reference's headings bit for bit (and the same band
+        /// hints), whatever the flock, the number of neighbours, which sheep see a dog, and
+        /// the hints (none, hit or miss); integer coordinates make ties frequent.
+        #[test]
+        fn block_path_matches_the_reference(
+            pts in prop::collection::vec((-40i32..40, -40i32..40), 2..70),
+            k_frac in 0.0..1.0f64,
+            dog in (-60.0..60.0f64, -60.0..60.0f64),
+            hint in prop::collection::vec(
+                prop_oneof![Just(f64::NAN), 0.0..60.0f64], 1..8),
+            width in 0.0..6.0f64,
+            obstacle in any::<bool>(),
+            seed in any::<u64>(),
+        ) {
+            let sheep: Vec<Vec2> =
+                pts.iter().map(|&(x, y)| Vec2::new(x as f64, y as f64) * 0.5).collect();
+            let n = sheep.len();
+            let headings: Vec<Vec2> =
+                (0..n).map(|i| unit_at(i as f64 / n as f64)).collect();
+            let k = 1 + ((k_frac * (n - 1) as f64) as usize).min(n - 1);
+            let params = ModelParams {
+                neighbours: crate::NeighbourRule::Count(k),
+                sheep_dog_range: 25.0,
+                ..ModelParams::default()
+            };
+            let obstacles: Vec<Circle> = if obstacle {
+                vec![Circle::new(Vec2::new(3.0, -2.0), 4.0)]
+            } else {
+                Vec::new()
+            };
+            let hints: Vec<(f64, f64)> =
+                (0..n).map(|i| (hint[i % hint.len()], width)).collect();
+            let dogs = [Vec2::new(dog.0, dog.1)];
+            let [(fast, fast_hints), (slow, slow_hints)] =
+                both_paths(&params, &sheep, &headings, &dogs, &obstacles, &hints, seed);
+            prop_assert_eq!(bits(&fast), bits(&slow));
+            let hb = |h: &[(f64, f64)]| -> Vec<(u64, u64)> {
+                h.iter().map(|p| (p.0.to_bits(), p.1.to_bits())).collect()
+            };
+            prop_assert_eq!(hb(&fast_hints), hb(&slow_hints));
+        }
+
         /// The selection agrees with a full sort by (distance, index), bit for bit with the
         /// chosen sheep summed in index order, whatever the pivot band (none, hit or miss).
         #[test]
