@@ -99,19 +99,13 @@ impl PathSampler {
             weights[j] = if j == 0 { 1.0 } else { 0.0 };
             weights[(samples - 1) * n + j] = if j == n - 1 { 1.0 } else { 0.0 };
         }
-        let mut blocks = vec![[0.0; LANES]; samples.div_ceil(LANES) * n];
-        for (p, row) in weights.chunks_exact(n).enumerate() {
-            for (j, &w) in row.iter().enumerate() {
-                blocks[(p / LANES) * n + j][p % LANES] = w;
-            }
-        }
         Ok(Self {
             waypoints,
             samples,
             knots,
             params,
+            blocks: blocked(&weights, n, samples),
             weights,
-            blocks,
         })
     }
 
@@ -193,6 +187,38 @@ impl PathSampler {
             out,
             |i| Vec2::new(flat[2 * i], flat[2 * i + 1]),
         )
+    }
+
+    /// A sampler that makes only samples `0, stride, 2·stride, …` of this one, plus the last
+    /// (`P − 1`) if the stride does not land on it (a stride of 0 counts as 1). Its
+    /// [`params`](Self::params) are those samples' parameters (not a `linspace` any more unless
+    /// `stride` divides `P − 1`), its weight rows this sampler's rows at those indices.
+    ///
+    /// Each of its samples is **bit for bit** this sampler's sample at the same index (the same
+    /// row, the same products summed in the same order from `0.0`, the end samples the end
+    /// points themselves; the blocked layout computes every lane alike), so a test made on the
+    /// subset holds for the full path too: a path optimiser can reject a trial from a few
+    /// samples (one violating, or a coarse polyline already longer than its rival's: the chords
+    /// through a subset are never longer than the polyline through all the samples) before it
+    /// samples all `P`. Construction allocates; sampling does not.
+    pub fn strided(&self, stride: usize) -> Self {
+        let stride = stride.max(1);
+        let last = self.samples - 1;
+        let tail = (!last.is_multiple_of(stride)).then_some(last);
+        let rows: Vec<usize> = (0..self.samples).step_by(stride).chain(tail).collect();
+        let n = self.waypoints + 2;
+        let weights: Vec<Real> = rows
+            .iter()
+            .flat_map(|&p| self.weights[p * n..(p + 1) * n].iter().copied())
+            .collect();
+        Self {
+            waypoints: self.waypoints,
+            samples: rows.len(),
+            knots: self.knots.clone(),
+            params: rows.iter().map(|&p| self.params[p]).collect(),
+            blocks: blocked(&weights, n, rows.len()),
+            weights,
+        }
     }
 
     /// The sampled path as a new vector (allocates: for tests, plots and one-off use).
@@ -325,6 +351,18 @@ impl PathSampler {
         out[0] = point(0);
         out[self.samples - 1] = point(n - 1);
     }
+}
+
+/// The row-major `samples × n` weights in blocks of [`LANES`] samples (the layout of
+/// `PathSampler`'s `blocks`).
+fn blocked(weights: &[Real], n: usize, samples: usize) -> Vec<[Real; LANES]> {
+    let mut blocks = vec![[0.0; LANES]; samples.div_ceil(LANES) * n];
+    for (p, row) in weights.chunks_exact(n).enumerate() {
+        for (j, &w) in row.iter().enumerate() {
+            blocks[(p / LANES) * n + j][p % LANES] = w;
+        }
+    }
+    blocks
 }
 
 /// `LANES` samples per block: `acc_l = ((0 + w_0·p_0) + w_1·p_1) + …` for each lane and each

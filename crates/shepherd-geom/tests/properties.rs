@@ -201,6 +201,45 @@ proptest! {
         }
     }
 
+    /// A strided sampler's samples are the full path's samples at those indices, bit for bit
+    /// (what lets a planner reject a trial from a subset), ends included (−0.0 too), for the
+    /// unrolled (`D + 2 ≤ 12`) and the generic row lengths.
+    #[test]
+    fn strided_samples_are_the_full_samples_bit_for_bit(
+        d in 0usize..14,
+        p in 2usize..150,
+        stride in 0usize..40,
+        pts in prop::collection::vec((-1e3..1e3f64, -1e3..1e3f64), 16),
+        neg_zero in any::<bool>(),
+    ) {
+        let sampler = PathSampler::with_samples(d, p).unwrap();
+        let mut start = Vec2::new(pts[14].0, pts[14].1);
+        if neg_zero {
+            start = Vec2::new(-0.0, -0.0);
+        }
+        let target = Vec2::new(pts[15].0, pts[15].1);
+        let flat: Vec<f64> = pts[..d].iter().flat_map(|&(x, y)| [x, y]).collect();
+        let mut full = vec![Vec2::ZERO; p];
+        sampler.sample_flat_into(start, &flat, target, &mut full).unwrap();
+        let coarse = sampler.strided(stride);
+        let mut idx: Vec<usize> = (0..p).step_by(stride.max(1)).collect();
+        if *idx.last().unwrap() != p - 1 {
+            idx.push(p - 1);
+        }
+        prop_assert_eq!(coarse.samples(), idx.len());
+        prop_assert_eq!(coarse.waypoints(), d);
+        let mut sub = vec![Vec2::ZERO; idx.len()];
+        coarse.sample_flat_into(start, &flat, target, &mut sub).unwrap();
+        for (k, &i) in idx.iter().enumerate() {
+            prop_assert_eq!(coarse.params()[k].to_bits(), sampler.params()[i].to_bits());
+            prop_assert_eq!(
+                (sub[k].x.to_bits(), sub[k].y.to_bits()),
+                (full[i].x.to_bits(), full[i].y.to_bits()),
+                "sample {}", i
+            );
+        }
+    }
+
     #[test]
     fn weight_matrix_equals_general_spline(
         d in 0usize..12,

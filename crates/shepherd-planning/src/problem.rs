@@ -27,6 +27,17 @@ pub const MAX_CIRCLES: usize = 2_000;
 /// evaluation of ≈ 9 k); longer ones a zeroed stack buffer of [`MAX_SAMPLES`].
 const SMALL_SAMPLES: usize = 128;
 
+/// The coarse pass of an evaluation against a feasible incumbent tests every
+/// `COARSE_STRIDE`-th sample (and the last): 12 of the paper's 100.
+const COARSE_STRIDE: usize = 9;
+
+/// Relative slack of the coarse length test. The chords through a subset of the samples are
+/// never longer than the polyline through all of them in exact arithmetic; as computed, each
+/// distance is within ≈ 3 ulp and each sum of `P` terms within `P` ulp of exact, so the coarse
+/// sum exceeds the full one by at most ≈ (P + 6)·2⁻⁵³ relative (≈ 10⁻¹⁴ at P = 512):
+/// `1e-9` is far above that, and rejects only trials longer than the incumbent anyway.
+const COARSE_MARGIN: f64 = 1e-9;
+
 thread_local! {
     /// The samples and segment lengths of one evaluation (every entry used is overwritten
     /// before it is read, so what a previous evaluation left there does not matter).
@@ -146,6 +157,9 @@ pub struct PathProblem {
     target: Vec2,
     bounds: FieldBounds,
     sampler: PathSampler,
+    /// Every [`COARSE_STRIDE`]-th sample of `sampler` and the last (the coarse pass of
+    /// [`evaluate_against_feasible`](Self::evaluate_against_feasible)).
+    coarse: PathSampler,
     circles: Vec<Circle>,
     offset: f64,
     grid: CircleGrid,
@@ -214,6 +228,7 @@ impl PathProblem {
             start,
             target,
             bounds,
+            coarse: sampler.strided(COARSE_STRIDE),
             sampler,
             circles: circles.to_vec(),
             offset,
@@ -429,6 +444,11 @@ impl PathProblem {
         // An invalid incumbent (NaN, negative violation) loses to every valid trial, whose
         // evaluation must then be exact: no cut.
         let incumbent = incumbent.filter(|i| !i.objective.is_nan() && i.violation >= 0.0);
+        if let Some(inc) = incumbent.filter(|i| i.is_feasible()) {
+            if self.check == ClearanceCheck::Samples {
+                return self.evaluate_against_feasible(x, buf, inc.objective);
+            }
+        }
         let n = self.sampler.samples();
         let out = &mut buf[..n];
         self.sampler
@@ -460,6 +480,80 @@ impl PathProblem {
         Ok(Evaluation {
             objective: length,
             violation,
+        })
+    }
+
+    /// Whether sample `p` violates some circle (`|p − c|² < (r + R)²`): exactly when its
+    /// term in [`violation_weighted`](Self::violation_weighted) is positive.
+    #[inline]
+    fn violates(&self, p: Vec2) -> bool {
+        self.grid
+            .candidates(p)
+            .iter()
+            .any(|it| p.distance_squared(it.center) < it.reach2)
+    }
+
+    /// [`evaluate_in`](Self::evaluate_in) against a feasible incumbent of length `best`, at the
+    /// samples ([`ClearanceCheck::Samples`]). The trial wins only if it is feasible and its
+    /// length is ≤ `best`, so its violation is needed only as "zero or not", and it loses as
+    /// soon as one sample violates or its length is certainly above `best`:
+    ///
+    /// 1. **Coarse**: every [`COARSE_STRIDE`]-th sample and the last
+    ///    ([`PathSampler::strided`], bit for bit the full path's samples):
+    ///    one violating → lost; the polyline through them (never longer than the full one, up
+    ///    to rounding: [`COARSE_MARGIN`]) longer than `best` → lost.
+    /// 2. **Full**: all `P` samples, the length summed in order as always (a partial sum above
+    ///    `best` → lost: the sum of non-negative terms never decreases), each sample tested.
+    ///
+    /// A winner gets the true evaluation (its length, violation 0), a loser its partial length
+    /// with an infinite violation: [`Problem::evaluate_against`]'s contract, so the run is the
+    /// same bit for bit as with full evaluations (`tests/problem.rs` compares both on every
+    /// trial). Measured (callgrind, `benches/icount.rs`, seed 1): of 4 500 trials of the
+    /// stage-2 benchmark 3 270 lose to a feasible incumbent, 2 451 of them already on the
+    /// 12 coarse samples; see the crate README's "Evaluation cost".
+    fn evaluate_against_feasible(
+        &self,
+        x: &[f64],
+        buf: &mut [Vec2],
+        best: f64,
+    ) -> Result<Evaluation, PathError> {
+        let lost = |objective: f64| {
+            Ok(Evaluation {
+                objective,
+                violation: f64::INFINITY,
+            })
+        };
+        let coarse = &mut buf[..self.coarse.samples()];
+        self.coarse
+            .sample_flat_into(self.start, x, self.target, coarse)?;
+        let coarse = &*coarse;
+        if coarse.iter().any(|&p| self.violates(p)) {
+            return lost(0.0);
+        }
+        let mut chords = 0.0;
+        for w in coarse.windows(2) {
+            chords += w[0].distance(w[1]);
+        }
+        if chords > best * (1.0 + COARSE_MARGIN) {
+            return lost(chords);
+        }
+        let n = self.sampler.samples();
+        let out = &mut buf[..n];
+        self.sampler
+            .sample_flat_into(self.start, x, self.target, out)?;
+        let mut length = 0.0;
+        for w in out.windows(2) {
+            length += w[0].distance(w[1]);
+            if length > best {
+                return lost(length);
+            }
+        }
+        if out.iter().any(|&p| self.violates(p)) {
+            return lost(length);
+        }
+        Ok(Evaluation {
+            objective: length,
+            violation: 0.0,
         })
     }
 

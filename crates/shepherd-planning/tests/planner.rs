@@ -216,3 +216,69 @@ fn early_rejection_changes_no_plan() {
         }
     }
 }
+
+/// The problem evaluated in full on every trial (`Problem::evaluate_against`'s default): the
+/// slow reference for the early cuts of `PathProblem::evaluate_against`.
+struct FullEvaluation<'a>(&'a PathProblem);
+
+impl shepherd_de::Problem for FullEvaluation<'_> {
+    type Error = shepherd_geom::PathError;
+    fn dimension(&self) -> usize {
+        self.0.dimension()
+    }
+    fn bounds(&self, j: usize) -> (f64, f64) {
+        self.0.bounds(j)
+    }
+    fn initial_guess(&self, k: usize, x: &mut [f64]) -> bool {
+        self.0.initial_guess(k, x)
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<shepherd_de::Evaluation, Self::Error> {
+        self.0.evaluate(x)
+    }
+}
+
+/// Whole DE runs with the early cuts (coarse samples, partial length, first violating sample)
+/// and with full evaluations end with the same best vector and evaluation, bit for bit, on the
+/// benchmark scenes (stage 1: 80 sheep + 13 obstacles; stage 2: 13 obstacles, three flock
+/// radii) and a few seeds.
+#[test]
+fn early_cuts_leave_whole_runs_bit_identical() {
+    use shepherd_de::{De, Problem};
+    let sheep = sheep(80, 7);
+    let mut problems = vec![PathProblem::stage1(
+        Vec2::ZERO,
+        driving_point(&sheep),
+        &sheep,
+        SAFETY_RADIUS,
+        &obstacles_13(),
+        FIELD,
+        PathConfig::default(),
+    )
+    .unwrap()];
+    for (gcm, r) in STAGE2_SCENES {
+        problems.push(
+            PathProblem::stage2(gcm, GOAL, &obstacles_13(), r, FIELD, PathConfig::default())
+                .unwrap(),
+        );
+    }
+    let de = De::builder().build().unwrap();
+    for problem in &problems {
+        assert!(problem.dimension() == 6);
+        for seed in 1..=4 {
+            let fast = de.solve(problem, seed).unwrap();
+            let slow = de.solve(&FullEvaluation(problem), seed).unwrap();
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&fast.best), bits(&slow.best), "seed {seed}");
+            assert_eq!(
+                fast.evaluation().objective.to_bits(),
+                slow.evaluation().objective.to_bits()
+            );
+            assert_eq!(
+                fast.evaluation().violation.to_bits(),
+                slow.evaluation().violation.to_bits()
+            );
+            assert_eq!(fast.evaluations, slow.evaluations);
+            assert_eq!(fast.history, slow.history);
+        }
+    }
+}

@@ -262,6 +262,33 @@ proptest! {
         }
     }
 
+    /// Against a feasible incumbent whose length is the trial's own or within a few ulp of it
+    /// (where the coarse and partial-length cuts must not misjudge), and against stage-1 /
+    /// stage-2 sized scenes: exact, or a loser answered by a loser.
+    #[test]
+    fn evaluate_against_a_feasible_incumbent_of_about_the_same_length(
+        circles in arb_circles(),
+        offset in prop_oneof![Just(0.0), 0.0..20.0f64],
+        x in prop::collection::vec(0.0..100.0f64, 6),
+        ulps in -4i64..=4,
+        samples in prop_oneof![Just(100usize), 2usize..300],
+    ) {
+        let config = PathConfig { waypoints: 3, samples, ..PathConfig::default() };
+        let p = PathProblem::new(v(5.0, 5.0), v(95.0, 90.0), &circles, offset, FIELD, config).unwrap();
+        let exact = p.evaluate(&x).unwrap();
+        let objective = f64::from_bits((exact.objective.to_bits() as i64 + ulps) as u64);
+        let incumbent = Evaluation { objective, violation: 0.0 };
+        let answer = p.evaluate_against(&x, &incumbent).unwrap();
+        let wins = feasibility_cmp(&exact, &incumbent) != Ordering::Greater;
+        prop_assert_eq!(wins, exact.violation == 0.0 && ulps >= 0);
+        if wins {
+            prop_assert_eq!(answer.objective.to_bits(), exact.objective.to_bits());
+            prop_assert_eq!(answer.violation.to_bits(), exact.violation.to_bits());
+        } else {
+            prop_assert_eq!(feasibility_cmp(&answer, &incumbent), Ordering::Greater);
+        }
+    }
+
     /// Samples right on, just inside and just outside a circle's reach.
     #[test]
     fn violation_zero_iff_clear_at_the_boundary(
