@@ -56,48 +56,79 @@ impl CircleGrid {
     /// a cell outside the union of the discs lists no circle, so only samples near or inside a
     /// disc test any (stage 1 with 80 sheep: 187 M instructions per plan at 0.5, 68 M at 0.1).
     pub(crate) fn new(lo: Vec2, hi: Vec2, items: &[Item]) -> Self {
-        let (mut lo, mut hi) = (lo, hi);
-        for it in items {
-            lo = lo.min(it.center - it.reach);
-            hi = hi.max(it.center + it.reach);
-        }
-        let extent = hi - lo;
-        let margin = 1e-9 * extent.max_element().max(1.0);
-        lo -= margin;
-        hi += margin;
-        let extent = hi - lo;
-        let mean_reach = if items.is_empty() {
-            extent.max_element()
-        } else {
-            items.iter().map(|i| i.reach).sum::<f64>() / items.len() as f64
-        };
-        let h = (CELL_PER_REACH * mean_reach).max(extent.max_element() / MAX_CELLS as f64);
-        let nx = ((extent.x / h).ceil() as usize).clamp(1, MAX_CELLS);
-        let ny = ((extent.y / h).ceil() as usize).clamp(1, MAX_CELLS);
-        let h = (extent.x / nx as f64).max(extent.y / ny as f64);
+        let (lo, h, nx, ny) = layout(lo, hi, items);
         // One empty border cell on each side, so that a look-up needs no range test: the
         // saturating casts and a `min` send every point outside the covered extent (and NaN) to
         // a border cell. A point within rounding of a cell edge may land in the neighbour cell:
         // harmless, the cells are padded by `1e-9·h` (far above that rounding), so every circle
         // that contains the point is listed there too, in the same (input) order.
         let stride = nx + 2;
-        let mut cells = vec![(0, 0); stride * (ny + 2)];
-        let mut cell_items = Vec::new();
         let pad = 1e-9 * h;
-        for iy in 0..ny {
-            for ix in 0..nx {
-                let cmin = lo + Vec2::new(ix as f64, iy as f64) * h - pad;
-                let cmax = lo + Vec2::new(ix as f64 + 1.0, iy as f64 + 1.0) * h + pad;
-                let first = cell_items.len() as u32;
-                for it in items {
-                    // Closed disc of radius `reach` meets the (padded) cell?
-                    let q = it.center.clamp(cmin, cmax);
-                    if q.distance_squared(it.center) <= it.reach2 {
-                        cell_items.push(*it);
+        // Each circle is tested only against the cells of its bounding box widened by one cell
+        // on each side: a cell farther out is more than `h − pad` beyond the disc, so the test
+        // would fail there too. The result is the same grid as testing every cell
+        // against every circle (`new_reference`, compared in the tests), built in
+        // O(Σ cells per circle) instead of O(cells × circles) (stage 2 with 13 obstacles:
+        // 2.6 M instructions per problem before, see the crate README's "Evaluation cost").
+        let span = |c: f64, l: f64, reach: f64, n: usize| {
+            let a = ((c - reach - l) / h).floor() - 1.0;
+            let b = ((c + reach - l) / h).floor() + 1.0;
+            // Saturating casts: a circle left of the grid gives 0, right of it `n − 1` or more.
+            (a.max(0.0) as usize, (b.max(0.0) as usize).min(n - 1))
+        };
+        // The hits circle by circle (so each cell's circles come in input order), then placed
+        // by cell with a counting sort (stable). The cell test is the reference's
+        // (`it.center.clamp(cmin, cmax)`, then `distance_squared ≤ reach²`) per coordinate,
+        // with the cells' edges computed once: the same operations, the same bits.
+        let clamp = |c: f64, a: f64, b: f64| {
+            let m = if c > a { c } else { a };
+            if m < b {
+                m
+            } else {
+                b
+            }
+        };
+        let edges = |l: f64, n: usize| -> Vec<(f64, f64)> {
+            (0..n)
+                .map(|i| (l + i as f64 * h - pad, l + (i as f64 + 1.0) * h + pad))
+                .collect()
+        };
+        let (xs, ys) = (edges(lo.x, nx), edges(lo.y, ny));
+        let mut hits: Vec<(u32, u32)> = Vec::new();
+        let mut cells = vec![(0u32, 0u32); stride * (ny + 2)];
+        for (i, it) in items.iter().enumerate() {
+            let (x0, x1) = span(it.center.x, lo.x, it.reach, nx);
+            let (y0, y1) = span(it.center.y, lo.y, it.reach, ny);
+            for (iy, &(ya, yb)) in ys.iter().enumerate().take(y1 + 1).skip(y0) {
+                let dy = clamp(it.center.y, ya, yb) - it.center.y;
+                let dy2 = dy * dy;
+                if dy2 > it.reach2 {
+                    continue;
+                }
+                let row = (iy + 1) * stride + 1;
+                for (ix, &(xa, xb)) in xs.iter().enumerate().take(x1 + 1).skip(x0) {
+                    let dx = clamp(it.center.x, xa, xb) - it.center.x;
+                    if dx * dx + dy2 <= it.reach2 {
+                        hits.push(((row + ix) as u32, i as u32));
+                        cells[row + ix].1 += 1;
                     }
                 }
-                cells[(iy + 1) * stride + ix + 1] = (first, cell_items.len() as u32);
             }
+        }
+        let mut offset = 0;
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let c = &mut cells[(iy + 1) * stride + ix + 1];
+                *c = (offset, offset + c.1);
+                offset = c.1;
+            }
+        }
+        let mut fill: Vec<u32> = cells.iter().map(|c| c.0).collect();
+        let mut cell_items = vec![Item::new(Vec2::ZERO, 0.0, 1.0); hits.len()];
+        for &(k, i) in &hits {
+            let slot = &mut fill[k as usize];
+            cell_items[*slot as usize] = items[i as usize];
+            *slot += 1;
         }
         Self {
             origin: lo - h,
@@ -107,6 +138,37 @@ impl CircleGrid {
             last_y: ny as u32 + 1,
             cells,
             items: cell_items,
+        }
+    }
+
+    /// The grid [`new`](Self::new) builds, by testing every cell against every circle: the
+    /// slow reference it is compared with.
+    #[cfg(test)]
+    fn new_reference(lo: Vec2, hi: Vec2, items: &[Item]) -> Self {
+        let fast = Self::new(lo, hi, items);
+        let (lo, h, nx, ny) = layout(lo, hi, items);
+        let mut cells = vec![(0, 0); fast.stride * (ny + 2)];
+        let mut cell_items = Vec::new();
+        let pad = 1e-9 * h;
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let first = cell_items.len() as u32;
+                let cmin = lo + Vec2::new(ix as f64, iy as f64) * h - pad;
+                let cmax = lo + Vec2::new(ix as f64 + 1.0, iy as f64 + 1.0) * h + pad;
+                for it in items {
+                    // Closed disc of radius `reach` meets the (padded) cell?
+                    let q = it.center.clamp(cmin, cmax);
+                    if q.distance_squared(it.center) <= it.reach2 {
+                        cell_items.push(*it);
+                    }
+                }
+                cells[(iy + 1) * fast.stride + ix + 1] = (first, cell_items.len() as u32);
+            }
+        }
+        Self {
+            cells,
+            items: cell_items,
+            ..fast
         }
     }
 
@@ -124,9 +186,53 @@ impl CircleGrid {
     }
 }
 
+/// The covered extent's corner, the cell side and the cells per axis of [`CircleGrid::new`].
+fn layout(lo: Vec2, hi: Vec2, items: &[Item]) -> (Vec2, f64, usize, usize) {
+    let (mut lo, mut hi) = (lo, hi);
+    for it in items {
+        lo = lo.min(it.center - it.reach);
+        hi = hi.max(it.center + it.reach);
+    }
+    let extent = hi - lo;
+    let margin = 1e-9 * extent.max_element().max(1.0);
+    lo -= margin;
+    hi += margin;
+    let extent = hi - lo;
+    let mean_reach = if items.is_empty() {
+        extent.max_element()
+    } else {
+        items.iter().map(|i| i.reach).sum::<f64>() / items.len() as f64
+    };
+    let h = (CELL_PER_REACH * mean_reach).max(extent.max_element() / MAX_CELLS as f64);
+    let nx = ((extent.x / h).ceil() as usize).clamp(1, MAX_CELLS);
+    let ny = ((extent.y / h).ceil() as usize).clamp(1, MAX_CELLS);
+    let h = (extent.x / nx as f64).max(extent.y / ny as f64);
+    (lo, h, nx, ny)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        /// The grid built from each circle's cells is the grid of every cell against every
+        /// circle: the same cells, the same circles in the same order.
+        #[test]
+        fn bounding_box_construction_equals_the_reference(
+            circles in prop::collection::vec((-50.0..250.0f64, -50.0..250.0f64, 0.01..80.0f64, 0.0..20.0f64), 0..40),
+            hi in (1.0..300.0f64, 1.0..300.0f64),
+        ) {
+            let items: Vec<Item> = circles
+                .iter()
+                .map(|&(x, y, r, off)| Item::new(Vec2::new(x, y), r + off, r))
+                .collect();
+            let (lo, hi) = (Vec2::ZERO, Vec2::new(hi.0, hi.1));
+            prop_assert_eq!(CircleGrid::new(lo, hi, &items), CircleGrid::new_reference(lo, hi, &items));
+        }
+    }
 
     #[test]
     fn candidates_include_every_circle_containing_the_point() {

@@ -527,15 +527,16 @@ impl PathProblem {
         self.coarse
             .sample_flat_into(self.start, x, self.target, coarse)?;
         let coarse = &*coarse;
-        if coarse.iter().any(|&p| self.violates(p)) {
-            return lost(0.0);
-        }
+        // The length first: 11 distances cost less than 12 grid look-ups.
         let mut chords = 0.0;
         for w in coarse.windows(2) {
             chords += w[0].distance(w[1]);
         }
         if chords > best * (1.0 + COARSE_MARGIN) {
             return lost(chords);
+        }
+        if coarse.iter().any(|&p| self.violates(p)) {
+            return lost(0.0);
         }
         let n = self.sampler.samples();
         let out = &mut buf[..n];
