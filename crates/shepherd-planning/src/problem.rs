@@ -543,14 +543,40 @@ impl PathProblem {
         self.sampler
             .sample_flat_into(self.start, x, self.target, out)?;
         let mut length = 0.0;
-        for w in out.windows(2) {
-            length += w[0].distance(w[1]);
+        // Two segments at a time, in a form the compiler packs into one `sqrtpd` (each lane is
+        // `w[0].distance(w[1])`'s `sqrt(dx·dx + dy·dy)`, correctly rounded, so the same bits),
+        // summed in order: the square roots were ≈ 1/4 of a full pass (perf, `reproduce`).
+        let pairs = out.windows(3).step_by(2);
+        for w in pairs {
+            let (a, b, c) = (w[0], w[1], w[2]);
+            let dx = [a.x - b.x, b.x - c.x];
+            let dy = [a.y - b.y, b.y - c.y];
+            let q = [dx[0] * dx[0] + dy[0] * dy[0], dx[1] * dx[1] + dy[1] * dy[1]];
+            let d = [q[0].sqrt(), q[1].sqrt()];
+            length += d[0];
+            if length > best {
+                return lost(length);
+            }
+            length += d[1];
             if length > best {
                 return lost(length);
             }
         }
-        if out.iter().any(|&p| self.violates(p)) {
-            return lost(length);
+        if n.is_multiple_of(2) {
+            length += out[n - 2].distance(out[n - 1]);
+            if length > best {
+                return lost(length);
+            }
+        }
+        // The samples the coarse pass has not tested: every `COARSE_STRIDE`-th one and the
+        // last are clear already.
+        let mut i = 1;
+        while i < n - 1 {
+            let end = (i + COARSE_STRIDE - 1).min(n - 1);
+            if out[i..end].iter().any(|&p| self.violates(p)) {
+                return lost(length);
+            }
+            i = end + 1;
         }
         Ok(Evaluation {
             objective: length,
