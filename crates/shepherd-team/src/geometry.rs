@@ -53,7 +53,8 @@ pub fn senses(w: &WorldView<'_>, dog: usize, radius: Option<f64>, s: Vec2) -> bo
 }
 
 /// The sheep farthest from the goal (ties: the lower index) among those `keep` accepts that
-/// are outside the goal region, with `None` when there is none.
+/// are outside the goal region, with `None` when there is none. `keep` is asked only about a
+/// sheep farther from the goal than the best kept so far (so a costly `keep` runs on few).
 pub fn farthest_from_goal(
     w: &WorldView<'_>,
     mut keep: impl FnMut(usize, Vec2) -> bool,
@@ -61,13 +62,11 @@ pub fn farthest_from_goal(
     let goal = w.goal.region.center;
     let mut best: Option<(usize, f64)> = None;
     for (i, &s) in w.sheep.iter().enumerate() {
-        if w.goal.within(s) || !keep(i, s) {
+        let d2 = s.distance_squared(goal);
+        if !best.is_none_or(|(_, b)| d2 > b) || w.goal.within(s) || !keep(i, s) {
             continue;
         }
-        let d2 = s.distance_squared(goal);
-        if best.is_none_or(|(_, b)| d2 > b) {
-            best = Some((i, d2));
-        }
+        best = Some((i, d2));
     }
     best.map(|(i, _)| i)
 }

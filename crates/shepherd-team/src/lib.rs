@@ -16,7 +16,7 @@ pub mod geometry;
 mod policy;
 mod strategy;
 
-pub use assign::{min_cost_assignment, MAX_COST};
+pub use assign::{bounded_assignment, min_cost_assignment, EXACT_ROWS, MAX_COST};
 pub use config::{
     BaseRule, DogProfile, PinnedRole, StrategyKind, TeamConfig, MAX_DOGS, MAX_HYSTERESIS_STEPS,
     MAX_LENGTH,

@@ -1,7 +1,7 @@
 //! The two central strategies: a roster of collectors and drivers chosen each step by one
 //! planner that sees every dog and sheep.
 
-use crate::assign::min_cost_assignment;
+use crate::assign::bounded_assignment;
 use crate::config::{PinnedRole, TeamConfig};
 use crate::geometry::{
     arc_slots, drive_frame, lateral_width, line_slots, pair_in_angle_order, strays,
@@ -89,7 +89,7 @@ pub(crate) fn plan(
                 .collect()
         })
         .collect();
-    let columns = min_cost_assignment(&costs).unwrap_or_default();
+    let columns = bounded_assignment(&costs).unwrap_or_default();
     let mut collector_of = vec![None; m];
     for (row, &col) in columns.iter().enumerate() {
         let i = stray_list[row];
