@@ -417,3 +417,100 @@ fn a_numeric_comparison_axis_is_charted_with_a_line_per_value_of_the_first_other
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A runs.csv with axes `layout` (2 values) × `strategy` (`k` values) × a zip of `flock.n`
+/// (10, 20, 30) and `goal.max_steps` (100, 100, 200), two runs a cell.
+fn many_facets_csv(k: usize) -> String {
+    let header = HEADER.replace("policy,flock.n", "layout,strategy,flock.n,goal.max_steps");
+    let cells = 2 * k * 3;
+    let mut s =
+        format!("# shepherd-sweep/3 sweep=feedc0de cells={cells} runs=2 seed=7\n{header}\n");
+    let mut cell = 0;
+    for layout in ["open", "obstacles"] {
+        for st in 0..k {
+            for (n, cap) in [(10, 100), (20, 100), (30, 200)] {
+                for run in 0..2 {
+                    let steps = 50 + 3 * st + n + 7 * run;
+                    s += &format!(
+                        "{cell},{run},{},{layout},s{st},{n},{cap},{steps},true,1.5,{n},2.5,3,4,1,2,0,0,0,0,0,0,0,,0,0,0\n",
+                        100 + cell * 2 + run
+                    );
+                }
+                cell += 1;
+            }
+        }
+    }
+    s + "# complete\n"
+}
+
+#[test]
+fn more_facets_than_a_file_holds_are_split_by_the_fewest_axes_that_fit() {
+    // 2 layouts × 13 strategies = 26 facets against flock.n, more than MAX_FACETS (24): split
+    // by layout (2 files of 13), not by strategy (13 files of 2).
+    assert_eq!(shepherd_sweep::MAX_FACETS, 24);
+    let dir = scratch("split", &many_facets_csv(13));
+    let r = report(&dir).unwrap();
+    let charts: Vec<String> = r
+        .files
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with("chart-"))
+        .collect();
+    assert_eq!(
+        charts,
+        [
+            "chart-flock.n-steps-1.svg",
+            "chart-flock.n-steps-2.svg",
+            "chart-flock.n-success-1.svg",
+            "chart-flock.n-success-2.svg"
+        ]
+    );
+    for (part, layout, other) in [(1, "open", "obstacles"), (2, "obstacles", "open")] {
+        let svg =
+            std::fs::read_to_string(dir.join(format!("chart-flock.n-steps-{part}.svg"))).unwrap();
+        assert_balanced(&svg);
+        // 13 facets, one line each (no comparison), each titled with its layout and strategy;
+        // goal.max_steps, which changes along flock.n, is not a facet.
+        assert_eq!(svg.matches(r#"class="line""#).count(), 13, "part {part}");
+        // The titles' words, whatever the lines they wrap onto.
+        let words: Vec<&str> = svg
+            .split('<')
+            .filter_map(|p| p.split_once('>').map(|(_, text)| text))
+            .flat_map(str::split_whitespace)
+            .collect();
+        let text = words.join(" ");
+        assert_eq!(
+            text.matches(&format!("layout = {layout}, strategy = s"))
+                .count(),
+            13
+        );
+        assert!(!text.contains(&format!("layout = {other}")), "part {part}");
+        assert!(!svg.contains("goal.max_steps ="), "part {part}");
+    }
+    let md = std::fs::read_to_string(dir.join("summary.md")).unwrap();
+    assert!(md.contains("layout = obstacles:\n\n![chart-flock.n-steps-2.svg: layout = obstacles](chart-flock.n-steps-2.svg)"), "{md}");
+    // goal.max_steps follows flock.n (a zip): no chart of its own, and the summary says so.
+    assert!(
+        md.contains("- `goal.max_steps`: its values follow `flock.n`'s"),
+        "{md}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+
+    // 2 × 12 = 24 facets fit one file, named as ever.
+    let dir = scratch("no-split", &many_facets_csv(12));
+    report(&dir).unwrap();
+    let svg = std::fs::read_to_string(dir.join("chart-flock.n-success.svg")).unwrap();
+    assert_eq!(svg.matches(r#"class="line""#).count(), 24);
+    assert!(!dir.join("chart-flock.n-success-1.svg").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+
+    // 2 × 30 = 60 facets: by layout, 2 files of 30 do not fit; by strategy, 30 files of 2
+    // do, and no split fits in fewer: one file per strategy, both layouts in it.
+    let dir = scratch("split-strategy", &many_facets_csv(30));
+    report(&dir).unwrap();
+    assert!(dir.join("chart-flock.n-steps-30.svg").exists());
+    assert!(!dir.join("chart-flock.n-steps-31.svg").exists());
+    let svg = std::fs::read_to_string(dir.join("chart-flock.n-steps-1.svg")).unwrap();
+    assert_eq!(svg.matches(r#"class="line""#).count(), 2);
+    let _ = std::fs::remove_dir_all(&dir);
+}

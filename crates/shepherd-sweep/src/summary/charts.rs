@@ -1,19 +1,26 @@
 //! The summary's charts: for each numeric axis, mean steps (with the bootstrap CI band) and
 //! the success rate (with the Wilson band) against it, one line per comparison value (against
 //! a numeric comparison axis: one per value of the first other axis), one facet per
-//! combination of the other axes, drawn with shepherd-experiments' render code.
+//! combination of the other axes, drawn with shepherd-experiments' render code; more facets
+//! than a file holds are split into several files by the fewest axes that fit.
 
 use super::compute::{CellStats, Stats};
 use super::read::RunsTable;
 use shepherd_experiments::render::{stacked_svg, LineChart, LinePoint, LineSeries};
 
-/// The most facets one chart file holds; an axis with more combinations gets no chart (the
-/// summary says so).
+/// The most facets one chart file holds; an axis with more combinations of the other axes is
+/// charted in several files, `chart-<axis>-<metric>-<part>.svg`, split by the values of the
+/// fewest facet axes that bring each file within this many.
 pub const MAX_FACETS: usize = 24;
 
-/// A chart file: its name and SVG text.
+/// The most facet axes [`split_axes`] tries subsets of (more are split by their prefix).
+const MAX_SPLIT_CANDIDATES: usize = 12;
+
+/// A chart file: its name, what its part holds (the split axes' values, empty for a chart in
+/// one file) and SVG text.
 pub(crate) struct ChartFile {
     pub(crate) name: String,
+    pub(crate) part: String,
     pub(crate) svg: String,
 }
 
@@ -30,12 +37,85 @@ fn file_key(axis: &str) -> String {
         .collect()
 }
 
-/// The charts, and a line for each numeric axis whose chart was not drawn (too many facets).
+/// Whether, over the listed cells, axis `a`'s value determines axis `b`'s (every cell with
+/// the same `a` value has the same `b` value), as for two axes of one `[[zip]]` group.
+fn determines(listed: &[(&CellStats, &Vec<String>)], a: usize, b: usize) -> bool {
+    let mut seen: Vec<(&str, &str)> = Vec::new();
+    for (_, v) in listed {
+        match seen.iter().find(|(x, _)| *x == v[a].as_str()) {
+            Some((_, y)) if *y != v[b].as_str() => return false,
+            Some(_) => {}
+            None => seen.push((v[a].as_str(), v[b].as_str())),
+        }
+    }
+    true
+}
+
+/// The number of distinct values axis `a` takes over the listed cells.
+fn distinct(listed: &[(&CellStats, &Vec<String>)], a: usize) -> usize {
+    let mut v: Vec<&str> = listed.iter().map(|(_, v)| v[a].as_str()).collect();
+    v.sort_unstable();
+    v.dedup();
+    v.len()
+}
+
+/// The positions in `fixed` (the facet axes, `keys[f][p]` the value of facet `f`'s `p`-th) of
+/// the axes to split the facets by: the subset giving the fewest files in which no file has
+/// more than `MAX_FACETS` facets, then the smallest, then the first in axis order; empty when
+/// the facets fit one file.
+fn split_axes(keys: &[Vec<&str>], fixed: usize) -> Vec<usize> {
+    let fits = |subset: &[usize]| -> Option<usize> {
+        let mut groups: Vec<(Vec<&str>, usize)> = Vec::new();
+        for key in keys {
+            let g: Vec<&str> = subset.iter().map(|&p| key[p]).collect();
+            match groups.iter_mut().find(|(k, _)| *k == g) {
+                Some((_, n)) => *n += 1,
+                None => groups.push((g, 1)),
+            }
+        }
+        groups
+            .iter()
+            .all(|(_, n)| *n <= MAX_FACETS)
+            .then_some(groups.len())
+    };
+    if keys.len() <= MAX_FACETS {
+        return Vec::new();
+    }
+    let tried = fixed.min(MAX_SPLIT_CANDIDATES);
+    let mut best: Option<(usize, Vec<usize>)> = None;
+    // Subsets by size, each size in lexicographic order, so the first best is kept.
+    for size in 1..=tried {
+        let mut subset: Vec<usize> = (0..size).collect();
+        loop {
+            if let Some(files) = fits(&subset) {
+                if best.as_ref().is_none_or(|(b, _)| files < *b) {
+                    best = Some((files, subset.clone()));
+                }
+            }
+            // The next subset of this size.
+            let Some(i) = (0..size).rev().find(|&i| subset[i] < tried - size + i) else {
+                break;
+            };
+            subset[i] += 1;
+            for j in i + 1..size {
+                subset[j] = subset[j - 1] + 1;
+            }
+        }
+    }
+    // Every facet axis together always fits (one facet per file) when few enough were tried.
+    best.map_or_else(|| (0..fixed).collect(), |(_, s)| s)
+}
+
+/// The charts, and a line for each numeric axis that is not charted (its values follow
+/// another axis's, as in a `[[zip]]` group: its chart would repeat that axis's).
 pub(crate) fn charts(t: &RunsTable, st: &Stats) -> (Vec<ChartFile>, Vec<String>) {
     let listed: Vec<(&CellStats, &Vec<String>)> = st
         .cells
         .iter()
         .filter_map(|c| c.values.as_ref().map(|v| (c, v)))
+        .collect();
+    let multi: Vec<bool> = (0..t.axes.len())
+        .map(|a| distinct(&listed, a) > 1)
         .collect();
     let mut files = Vec::new();
     let mut skipped = Vec::new();
@@ -52,15 +132,30 @@ pub(crate) fn charts(t: &RunsTable, st: &Stats) -> (Vec<ChartFile>, Vec<String>)
             .map(|(_, v)| v[k].parse::<f64>().ok().filter(|x| x.is_finite()))
             .collect();
         let Some(xs) = xs else { continue };
-        let mut distinct = xs.clone();
-        distinct.sort_by(f64::total_cmp);
-        distinct.dedup();
-        if distinct.len() < 2 {
+        let mut distinct_x = xs.clone();
+        distinct_x.sort_by(f64::total_cmp);
+        distinct_x.dedup();
+        if distinct_x.len() < 2 {
             continue;
         }
-        // Facets: the values of the axes other than this one and the lines'.
+        // An axis that follows another one (which it does not determine) has each facet or
+        // line at a single x: no chart.
+        if let Some(y) = (0..t.axes.len()).find(|&y| {
+            y != k && multi[y] && determines(&listed, y, k) && !determines(&listed, k, y)
+        }) {
+            skipped.push(format!(
+                "`{axis}`: its values follow `{}`'s (one `{axis}` for each `{}`): no chart of its own",
+                t.axes[y], t.axes[y]
+            ));
+            continue;
+        }
+        // Facets: the values of the axes other than this one and the lines', leaving out the
+        // varying axes that follow this one (they change along x, as a zipped partner with
+        // fewer values does). A partner that determines x as well (a one-to-one zip) stays a
+        // facet: its values are x's under another name.
         let fixed_axes: Vec<usize> = (0..t.axes.len())
             .filter(|&i| i != k && Some(i) != series_axis)
+            .filter(|&i| !(multi[i] && determines(&listed, k, i) && !determines(&listed, i, k)))
             .collect();
         let mut facets: Vec<(Vec<&str>, Vec<usize>)> = Vec::new();
         for (j, (_, v)) in listed.iter().enumerate() {
@@ -70,77 +165,133 @@ pub(crate) fn charts(t: &RunsTable, st: &Stats) -> (Vec<ChartFile>, Vec<String>)
                 None => facets.push((key, vec![j])),
             }
         }
-        if facets.len() > MAX_FACETS {
-            skipped.push(format!(
-                "`{axis}`: {} combinations of the other axes, more than the {MAX_FACETS} facets a chart holds: no chart",
-                facets.len()
-            ));
-            continue;
+        // Split into parts when there are more facets than a file holds.
+        let varying: Vec<usize> = (0..fixed_axes.len())
+            .filter(|&p| multi[fixed_axes[p]])
+            .collect();
+        let keys: Vec<Vec<&str>> = facets
+            .iter()
+            .map(|(key, _)| varying.iter().map(|&p| key[p]).collect())
+            .collect();
+        let split: Vec<usize> = split_axes(&keys, varying.len())
+            .into_iter()
+            .map(|q| varying[q])
+            .collect();
+        let mut parts: Vec<(Vec<&str>, Vec<usize>)> = Vec::new();
+        for (f, (key, _)) in facets.iter().enumerate() {
+            let g: Vec<&str> = split.iter().map(|&p| key[p]).collect();
+            match parts.iter_mut().find(|(k, _)| *k == g) {
+                Some((_, m)) => m.push(f),
+                None => parts.push((g, vec![f])),
+            }
         }
         for metric in ["steps", "success"] {
-            let charts: Vec<LineChart> = facets
-                .iter()
-                .map(|(key, members)| {
-                    let fixed: Vec<String> = fixed_axes
+            for (p, (values, members)) in parts.iter().enumerate() {
+                let charts: Vec<LineChart> = members
+                    .iter()
+                    .map(|&f| {
+                        facet_chart(
+                            t,
+                            &listed,
+                            &xs,
+                            k,
+                            series_axis,
+                            &fixed_axes,
+                            &facets[f],
+                            metric,
+                        )
+                    })
+                    .collect();
+                let (name, part) = if parts.len() == 1 {
+                    (
+                        format!("chart-{}-{metric}.svg", file_key(axis)),
+                        String::new(),
+                    )
+                } else {
+                    let part: Vec<String> = split
                         .iter()
-                        .zip(key)
-                        .map(|(&i, v)| format!("{} = {v}", t.axes[i]))
+                        .zip(values)
+                        .map(|(&i, v)| format!("{} = {v}", t.axes[fixed_axes[i]]))
                         .collect();
-                    let what = if metric == "steps" {
-                        "Mean steps (successful runs, 95 % bootstrap CI)"
-                    } else {
-                        "Success rate (95 % Wilson CI)"
-                    };
-                    let title = if fixed.is_empty() {
-                        format!("{what} vs {axis}")
-                    } else {
-                        format!("{what} vs {axis}; {}", fixed.join(", "))
-                    };
-                    // One series per value of the lines' axis, in order of first appearance.
-                    let mut series: Vec<(String, Vec<usize>)> = Vec::new();
-                    for &j in members {
-                        let name = series_axis
-                            .map_or_else(|| "all cells".to_string(), |c| listed[j].1[c].clone());
-                        match series.iter_mut().find(|(n, _)| *n == name) {
-                            Some((_, m)) => m.push(j),
-                            None => series.push((name, vec![j])),
-                        }
-                    }
-                    let series = series
-                        .into_iter()
-                        .map(|(name, mut js)| {
-                            js.sort_by(|&a, &b| xs[a].total_cmp(&xs[b]));
-                            let points = js
-                                .iter()
-                                .map(|&j| point(listed[j].0, xs[j], metric))
-                                .collect();
-                            let name = match series_axis {
-                                Some(c) => format!("{} = {name}", t.axes[c]),
-                                None => name,
-                            };
-                            LineSeries { name, points }
-                        })
-                        .collect();
-                    LineChart {
-                        title,
-                        x_label: axis.clone(),
-                        y_label: if metric == "steps" {
-                            "mean steps".into()
-                        } else {
-                            "success rate (%)".into()
-                        },
-                        y_range: (metric == "success").then_some((0.0, 100.0)),
-                        series,
-                    }
-                })
-                .collect();
-            files.push(ChartFile {
-                name: format!("chart-{}-{metric}.svg", file_key(axis)),
-                svg: stacked_svg(&charts),
-            });
+                    (
+                        format!("chart-{}-{metric}-{}.svg", file_key(axis), p + 1),
+                        part.join(", "),
+                    )
+                };
+                files.push(ChartFile {
+                    name,
+                    part,
+                    svg: stacked_svg(&charts),
+                });
+            }
         }
     }
     (files, skipped)
+}
+
+/// One facet's chart: its lines (one per value of the series axis) against axis `k`.
+#[allow(clippy::too_many_arguments)]
+fn facet_chart(
+    t: &RunsTable,
+    listed: &[(&CellStats, &Vec<String>)],
+    xs: &[f64],
+    k: usize,
+    series_axis: Option<usize>,
+    fixed_axes: &[usize],
+    (key, members): &(Vec<&str>, Vec<usize>),
+    metric: &str,
+) -> LineChart {
+    let axis = &t.axes[k];
+    let fixed: Vec<String> = fixed_axes
+        .iter()
+        .zip(key)
+        .map(|(&i, v)| format!("{} = {v}", t.axes[i]))
+        .collect();
+    let what = if metric == "steps" {
+        "Mean steps (successful runs, 95 % bootstrap CI)"
+    } else {
+        "Success rate (95 % Wilson CI)"
+    };
+    let title = if fixed.is_empty() {
+        format!("{what} vs {axis}")
+    } else {
+        format!("{what} vs {axis}; {}", fixed.join(", "))
+    };
+    // One series per value of the lines' axis, in order of first appearance.
+    let mut series: Vec<(String, Vec<usize>)> = Vec::new();
+    for &j in members {
+        let name = series_axis.map_or_else(|| "all cells".to_string(), |c| listed[j].1[c].clone());
+        match series.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, m)) => m.push(j),
+            None => series.push((name, vec![j])),
+        }
+    }
+    let series = series
+        .into_iter()
+        .map(|(name, mut js)| {
+            js.sort_by(|&a, &b| xs[a].total_cmp(&xs[b]));
+            let points = js
+                .iter()
+                .map(|&j| point(listed[j].0, xs[j], metric))
+                .collect();
+            let name = match series_axis {
+                Some(c) => format!("{} = {name}", t.axes[c]),
+                None => name,
+            };
+            LineSeries { name, points }
+        })
+        .collect();
+    LineChart {
+        title,
+        x_label: axis.clone(),
+        y_label: if metric == "steps" {
+            "mean steps".into()
+        } else {
+            "success rate (%)".into()
+        },
+        y_range: (metric == "success").then_some((0.0, 100.0)),
+        series,
+    }
 }
 
 fn point(c: &CellStats, x: f64, metric: &str) -> LinePoint {

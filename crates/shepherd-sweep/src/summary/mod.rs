@@ -48,7 +48,10 @@ pub fn report(dir: &Path) -> Result<SummaryReport, SweepError> {
     let table = read::read_runs(&dir.join(RUNS_CSV))?;
     let stats = compute::compute(&table);
     let (charts, skipped) = charts::charts(&table, &stats);
-    let names: Vec<String> = charts.iter().map(|c| c.name.clone()).collect();
+    let names: Vec<(String, String)> = charts
+        .iter()
+        .map(|c| (c.name.clone(), c.part.clone()))
+        .collect();
     let contents = [
         write::summary_md(&table, &stats, &names, &skipped),
         write::summary_json(&table, &stats),

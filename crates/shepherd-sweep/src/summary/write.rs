@@ -360,11 +360,12 @@ fn md_escape(s: &str) -> String {
     s.replace('|', "\\|")
 }
 
-/// `summary.md`: the cells, the comparisons, the definitions, and the charts written.
+/// `summary.md`: the cells, the comparisons, the definitions, and the charts written (name,
+/// and for a chart split into parts, what its part holds).
 pub(crate) fn summary_md(
     t: &RunsTable,
     st: &Stats,
-    charts: &[String],
+    charts: &[(String, String)],
     skipped: &[String],
 ) -> Vec<u8> {
     let mut s = String::new();
@@ -460,8 +461,12 @@ pub(crate) fn summary_md(
     }
     if !charts.is_empty() || !skipped.is_empty() {
         let _ = writeln!(s, "\n## Charts\n");
-        for c in charts {
-            let _ = writeln!(s, "![{c}]({c})\n");
+        for (c, part) in charts {
+            if part.is_empty() {
+                let _ = writeln!(s, "![{c}]({c})\n");
+            } else {
+                let _ = writeln!(s, "{part}:\n\n![{c}: {part}]({c})\n");
+            }
         }
         for c in skipped {
             let _ = writeln!(s, "- {c}");
