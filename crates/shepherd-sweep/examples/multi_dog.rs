@@ -9,9 +9,10 @@
 //! success rate and mean steps (a failure counted at the deadline) for each team size; the
 //! minimum team size reaching ≥ 75 % success per strategy; and the test of whether the best
 //! team (strategy and M ≥ 2, chosen by success rate, then mean steps) beats one dog (one
-//! UNSWDST dog: `independent`, M = 1) on dispersed flocks of N ≥ 100: two-sided Mann–Whitney
-//! U on the steps (failures at the deadline), Holm-corrected over the N values, Vargha–Delaney
-//! A12, Wilson 95 % intervals of the success rates.
+//! UNSWDST dog: `independent`, M = 1; and one UNSWDST1 dog, `unswdst1`, M = 1, where that
+//! cell ran) on dispersed flocks of N ≥ 100: two-sided Mann–Whitney U on the steps (failures
+//! at the deadline), Holm-corrected over every row, Vargha–Delaney A12, Wilson 95 % intervals
+//! of the success rates. A cell the study did not run (`unswdst1` at N = 400) is "not run".
 
 use shepherd_stats::{a12, holm, mann_whitney_u, wilson_95};
 use std::error::Error;
@@ -101,10 +102,11 @@ fn main() -> Result<(), Box<dyn Error>> {
             print!("| `{s}` |");
             for &m in &sizes {
                 let (ok, total, mean) = describe(&cell(s, spawn, *n, m));
-                print!(
-                    " {:.0} %, {mean:.0} |",
-                    100.0 * ok as f64 / total.max(1) as f64
-                );
+                if total == 0 {
+                    print!(" not run |");
+                } else {
+                    print!(" {:.0} %, {mean:.0} |", 100.0 * ok as f64 / total as f64);
+                }
             }
             println!();
         }
@@ -123,20 +125,29 @@ fn main() -> Result<(), Box<dyn Error>> {
                 let (ok, total, _) = describe(&cell(s, spawn, *n, m));
                 total > 0 && ok as f64 >= 0.75 * total as f64
             });
+            let run = sizes.iter().any(|&m| !cell(s, spawn, *n, m).is_empty());
             match min {
                 Some(m) => print!(" {m} |"),
-                None => print!(" – |"),
+                None if run => print!(" – |"),
+                None => print!(" not run |"),
             }
         }
         println!();
     }
 
     println!("\n**Best team against one dog, dispersed flocks (spawn = field), N ≥ 100**\n");
-    println!("| N | one dog: success (95 % CI), mean steps | best team | its success (95 % CI), mean steps | U | p | p (Holm) | A12 (one dog > team) |");
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("| N | one dog | its success (95 % CI), mean steps | best team | its success (95 % CI), mean steps | U | p | p (Holm) | A12 (one dog > team) |");
+    println!("|---|---|---|---|---|---|---|---|---|");
     let mut rows = Vec::new();
-    for (spawn, n) in flocks.iter().filter(|(s, n)| s == "field" && *n >= 100) {
-        let one = cell("independent", spawn, *n, 1);
+    // One dog: one UNSWDST dog (`independent`, M = 1) and, where it ran, one UNSWDST1 dog
+    // (`unswdst1`, M = 1: the paper's planner); Holm over every row.
+    let baselines = flocks
+        .iter()
+        .filter(|(s, n)| s == "field" && *n >= 100)
+        .flat_map(|f| [(f, "independent"), (f, "unswdst1")])
+        .filter(|((spawn, n), one)| !cell(one, spawn, *n, 1).is_empty());
+    for ((spawn, n), one_dog) in baselines {
+        let one = cell(one_dog, spawn, *n, 1);
         let best = strategies
             .iter()
             .flat_map(|s| sizes.iter().filter(|&&m| m >= 2).map(move |&m| (s, m)))
@@ -156,10 +167,18 @@ fn main() -> Result<(), Box<dyn Error>> {
         let y: Vec<f64> = team.iter().map(|r| r.steps).collect();
         let test = mann_whitney_u(&x, &y)?;
         let effect = a12(&x, &y)?;
-        rows.push((*n, describe(&one), best, describe(&team), test, effect));
+        rows.push((
+            *n,
+            one_dog,
+            describe(&one),
+            best,
+            describe(&team),
+            test,
+            effect,
+        ));
     }
-    let adjusted = holm(&rows.iter().map(|r| r.4.p_value).collect::<Vec<_>>())?;
-    for ((n, one, best, team, test, effect), p_holm) in rows.iter().zip(adjusted) {
+    let adjusted = holm(&rows.iter().map(|r| r.5.p_value).collect::<Vec<_>>())?;
+    for ((n, one_dog, one, best, team, test, effect), p_holm) in rows.iter().zip(adjusted) {
         let ci = |(ok, total, _): (u64, u64, f64)| -> Result<String, Box<dyn Error>> {
             let w = wilson_95(ok, total)?;
             Ok(format!(
@@ -168,8 +187,19 @@ fn main() -> Result<(), Box<dyn Error>> {
                 100.0 * w.upper
             ))
         };
+        let who = if *one_dog == "unswdst1" {
+            "UNSWDST1 (`unswdst1`, M = 1)"
+        } else {
+            "UNSWDST (`independent`, M = 1)"
+        };
+        // With no team cell succeeding, every one ties at the deadline: the pick is arbitrary.
+        let tie = if team.0 == 0 {
+            " (a tie: no team cell succeeded)"
+        } else {
+            ""
+        };
         println!(
-            "| {n} | {}, {:.0} | `{}`, M = {} | {}, {:.0} | {} | {:.2e} | {:.2e} | {:.2} |",
+            "| {n} | {who} | {}, {:.0} | `{}`, M = {}{tie} | {}, {:.0} | {} | {:.2e} | {:.2e} | {:.2} |",
             ci(*one)?,
             one.2,
             best.1,
