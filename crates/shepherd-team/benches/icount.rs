@@ -15,7 +15,7 @@ const STRATEGIES: [StrategyKind; 5] = [
     StrategyKind::LocalExclusion,
     StrategyKind::Arc,
 ];
-const SIZES: [(usize, usize); 3] = [(16, 1000), (64, 1000), (64, 250)];
+const SIZES: [(usize, usize); 4] = [(16, 1000), (64, 1000), (16, 250), (64, 250)];
 
 fn name(kind: StrategyKind, (m, n): (usize, usize)) -> String {
     format!("team/plan_{}_m{m}_n{n}", kind.as_str())
