@@ -11,9 +11,11 @@ use shepherd_flock::{DogRecord, WorldView};
 /// and chases the farthest remaining target from the goal among those it senses. It needs no
 /// messages: only the positions of the herders it sees. Idle when none is left.
 ///
-/// Cost: for each herder, each sheep is tested against that herder's neighbours within `ξ`,
-/// stopping at the first closer one: `O(N · Σᵢ |neighbours of i|)`, `O(M·N)` while the
-/// neighbourhoods stay bounded and `O(M²·N)` when every herder sees every other.
+/// Cost: for each herder, each sheep farther from the goal than the herder's best so far
+/// (`farthest_from_goal` asks about no other) is tested against the herder's neighbours
+/// within `ξ`, stopping at the first strictly closer one: `O(M² + N · Σᵢ nᵢ)` in the worst
+/// case (`nᵢ` the neighbours of herder `i`), `O(M·N)` while the neighbourhoods stay bounded
+/// and `O(M²·N)` when every herder sees every other. Measured in the crate README.
 pub(crate) fn plan(w: &WorldView<'_>, config: &TeamConfig, out: &mut [DogRecord]) {
     let xi = config.exclusion_radius.unwrap_or(w.params.sheep_dog_range);
     let xi2 = xi * xi;
