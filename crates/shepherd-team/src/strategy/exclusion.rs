@@ -2,7 +2,7 @@
 //! herdability in complex multiagent systems", Phys. Rev. Research 6, L032012).
 
 use crate::config::TeamConfig;
-use crate::geometry::{farthest_from_goal, senses};
+use crate::geometry::senses;
 use crate::strategy::chase;
 use shepherd_flock::{DogRecord, WorldView};
 
@@ -11,14 +11,19 @@ use shepherd_flock::{DogRecord, WorldView};
 /// and chases the farthest remaining target from the goal among those it senses. It needs no
 /// messages: only the positions of the herders it sees. Idle when none is left.
 ///
-/// Cost: for each herder, each sheep farther from the goal than the herder's best so far
-/// (`farthest_from_goal` asks about no other) is tested against the herder's neighbours
-/// within `ξ`, stopping at the first strictly closer one: `O(M² + N · Σᵢ nᵢ)` in the worst
-/// case (`nᵢ` the neighbours of herder `i`), `O(M·N)` while the neighbourhoods stay bounded
-/// and `O(M²·N)` when every herder sees every other. Measured in the crate README.
+/// Cost: the sheep outside the goal are sorted once by their distance from it (farthest
+/// first, ties by index: `O(N log N)`, shared by every herder); each herder then walks that
+/// order and stops at the first sheep it senses that none of its neighbours within `ξ` is
+/// strictly closer to, each test stopping at the first closer neighbour. That is the
+/// farthest kept sheep with the lowest index among ties, the answer of the rule read in
+/// index order (a proptest in `tests/bounds.rs`). A herder whose region holds a far sheep
+/// stops after a few of them; the worst case, a herder excluded from almost every sheep,
+/// is `O(N·nᵢ)` (`nᵢ` its neighbours), so `O(M² + N log N + N·Σᵢ nᵢ)` in all. Measured in
+/// the crate README.
 pub(crate) fn plan(w: &WorldView<'_>, config: &TeamConfig, out: &mut [DogRecord]) {
     let xi = config.exclusion_radius.unwrap_or(w.params.sheep_dog_range);
     let xi2 = xi * xi;
+    let order = farthest_first(w);
     let mut near = Vec::new();
     for (i, rec) in out.iter_mut().enumerate() {
         let me = w.dogs[i];
@@ -31,10 +36,27 @@ pub(crate) fn plan(w: &WorldView<'_>, config: &TeamConfig, out: &mut [DogRecord]
                 .map(|(_, &d)| d),
         );
         let radius = config.dogs.get(i).and_then(|p| p.sensing_radius);
-        let target = farthest_from_goal(w, |_, s| {
+        let target = order.iter().map(|&(_, j)| j).find(|&j| {
+            let s = w.sheep[j];
             let mine = s.distance_squared(me);
             senses(w, i, radius, s) && !near.iter().any(|d| d.distance_squared(s) < mine)
         });
         *rec = target.map_or_else(DogRecord::default, |j| chase(w, j));
     }
+}
+
+/// The sheep outside the goal region as `(squared distance from the goal's centre, index)`,
+/// farthest first and, among equal distances, lower index first: the order in which
+/// `farthest_from_goal`'s strict comparison in index order would prefer them.
+fn farthest_first(w: &WorldView<'_>) -> Vec<(f64, usize)> {
+    let goal = w.goal.region.center;
+    let mut order: Vec<(f64, usize)> = w
+        .sheep
+        .iter()
+        .enumerate()
+        .filter(|&(_, &s)| !w.goal.within(s))
+        .map(|(j, &s)| (s.distance_squared(goal), j))
+        .collect();
+    order.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    order
 }
