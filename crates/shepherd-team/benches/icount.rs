@@ -8,10 +8,17 @@ use shepherd_flock::*;
 use shepherd_team::{StrategyKind, TeamConfig, TeamPolicy};
 use std::hint::black_box;
 
-const STRATEGIES: [StrategyKind; 5] = [
+/// Every reactive strategy (`unswdst1` needs a planner and its DE runs; its work per step is
+/// bounded by the planner's settings, team README "Cost per step").
+const STRATEGIES: [StrategyKind; 10] = [
     StrategyKind::Independent,
+    StrategyKind::Farthest,
+    StrategyKind::Roster,
     StrategyKind::MatchingArc,
+    StrategyKind::SectorsStatic,
+    StrategyKind::SectorsLeader,
     StrategyKind::SectorsPeer,
+    StrategyKind::SectorsGlobal,
     StrategyKind::LocalExclusion,
     StrategyKind::Arc,
 ];
