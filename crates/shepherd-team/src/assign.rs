@@ -110,6 +110,11 @@ mod tests {
         assert_eq!(bounded_assignment(&small), min_cost_assignment(&small));
         assert_eq!(bounded_assignment(&[]), Some(vec![]));
         assert_eq!(bounded_assignment(&[vec![1.0], vec![2.0]]), None);
+        // A ragged row after the exact ones (the Hungarian part never sees it): None, not a
+        // read past its end.
+        let mut ragged: Vec<Vec<f64>> = (0..=EXACT_ROWS).map(|_| vec![1.0; cols]).collect();
+        ragged[EXACT_ROWS].pop();
+        assert_eq!(bounded_assignment(&ragged), None);
     }
 
     #[test]

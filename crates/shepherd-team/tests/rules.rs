@@ -103,6 +103,30 @@ fn farthest_baseline_collapses_every_dog_onto_one_sheep() {
     }
 }
 
+#[test]
+fn farthest_takes_the_first_of_equally_far_sheep_outside_the_goal_that_it_senses() {
+    // Sheep 0 (0, 50) and 2 (50, 0) are equally far from the goal (0, 0) and farthest; sheep 1
+    // is nearer and comes after the first; sheep 3 is inside the goal circle (radius 5).
+    let sheep = vec![
+        Vec2::new(0.0, 50.0),
+        Vec2::new(10.0, 0.0),
+        Vec2::new(50.0, 0.0),
+        Vec2::new(1.0, 1.0),
+    ];
+    let dogs = vec![Vec2::new(-20.0, -20.0), Vec2::new(60.0, 0.0)];
+    let mut c = TeamConfig::new(StrategyKind::Farthest, 2);
+    // Dog 1 senses 15 around it: only sheep 2 (10 away).
+    c.dogs[1].sensing_radius = Some(15.0);
+    let r = Scene::new(sheep, dogs.clone(), 5.0).plan(c.clone());
+    assert_eq!(r[0].sheep, Some(0), "the tie goes to the lower index");
+    assert_eq!(r[1].sheep, Some(2), "a sheep out of sight is not chased");
+    // Every sheep in the goal: nothing to chase.
+    let r = Scene::new(vec![Vec2::new(1.0, 1.0)], dogs, 5.0).plan(c);
+    assert!(r
+        .iter()
+        .all(|rec| rec.role == DogRole::Idle && rec.sheep.is_none()));
+}
+
 /// Eight sheep round (99.75, 0), stray A (100, 50) and stray B (170, 0): GCM (106.8, 5),
 /// f(10) ≈ 9.28; B (63.4 from the GCM) is farther than A (45.5). Dog 0 waits near A, dog 1
 /// near B, dog 2 far away.
