@@ -216,6 +216,15 @@ fn the_same_runs_csv_gives_the_same_bytes_and_charts_have_a_line_per_policy() {
         assert_eq!(svg.matches(r#"class="line""#).count(), 3, "{n}");
         assert_eq!(svg.matches(r#"class="band""#).count(), 3, "{n}");
         assert!(svg.contains(">policy = unswdst1<") && !svg.contains("NaN"));
+        // Each metric's y axis: its label, and success always on 0–100 %.
+        if n.ends_with("-success.svg") {
+            assert!(svg.contains(">success rate (%)<") && !svg.contains(">mean steps<"));
+            assert!(svg.contains(">0<") && svg.contains(">100<"), "{n}");
+        } else {
+            assert!(svg.contains(">mean steps<") && !svg.contains(">success rate (%)<"));
+            let percent_ticks = [">25<", ">75<"].iter().all(|t| svg.contains(t));
+            assert!(!percent_ticks, "{n}: steps are not on the 0–100 % axis");
+        }
     }
     // No temporary file is left behind.
     assert!(std::fs::read_dir(&a)

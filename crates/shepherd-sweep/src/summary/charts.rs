@@ -309,3 +309,67 @@ fn point(c: &CellStats, x: f64, metric: &str) -> LinePoint {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every combination of `sizes[a]` values per axis, axis 0 varying slowest.
+    fn grid(sizes: &[usize]) -> Vec<Vec<String>> {
+        let mut keys = vec![Vec::new()];
+        for &n in sizes {
+            keys = keys
+                .into_iter()
+                .flat_map(|k: Vec<String>| {
+                    (0..n).map(move |v| {
+                        let mut k = k.clone();
+                        k.push(v.to_string());
+                        k
+                    })
+                })
+                .collect();
+        }
+        keys
+    }
+
+    fn split(keys: &[Vec<String>]) -> Vec<usize> {
+        let keys: Vec<Vec<&str>> = keys
+            .iter()
+            .map(|k| k.iter().map(String::as_str).collect())
+            .collect();
+        split_axes(&keys, keys.first().map_or(0, Vec::len))
+    }
+
+    #[test]
+    fn facets_that_fit_one_file_are_not_split() {
+        assert!(split(&grid(&[4, 6])).is_empty(), "24 facets fit");
+        assert!(split(&[]).is_empty());
+    }
+
+    #[test]
+    fn the_fewest_files_win_then_the_first_axis() {
+        // 2 × 2 × 12 = 48 facets: axis 0 or axis 1 alone gives 2 files of 24; the tie goes to
+        // the first; axis 2 alone gives 12 files of 4.
+        assert_eq!(split(&grid(&[2, 2, 12])), [0]);
+        // 4 × 2 × 6 = 48: axis 0 alone 4 files, axis 1 alone 2 files: the later axis wins.
+        assert_eq!(split(&grid(&[4, 2, 6])), [1]);
+        // 2 × 2 × 13 = 52: axis 2 alone fits (13 files of 4), but the pair (0, 1) makes 4
+        // files of 13: fewer files beat a smaller subset.
+        assert_eq!(split(&grid(&[2, 2, 13])), [0, 1]);
+    }
+
+    #[test]
+    fn every_subset_of_many_axes_is_tried() {
+        // Five binary axes (32 facets): each axis alone halves them, so the first wins; the
+        // subsets of every size are still walked (a wrong step of the walk reads past the
+        // axes).
+        assert_eq!(split(&grid(&[2, 2, 2, 2, 2])), [0]);
+        // 3 × 3 × 3 × 3 = 81 facets, 24 a file: one axis gives 27 a file (too many); a pair
+        // gives 9 files of 9, and the first pair is (0, 1).
+        assert_eq!(split(&grid(&[3, 3, 3, 3])), [0, 1]);
+        // 1 × 2 × 13 × 2 = 52: axis 2 alone 13 files; the pairs in order (0, 1) 26 a file,
+        // (0, 2) 13 files, (0, 3) 26 a file, (1, 2) 26 files, (1, 3) 4 files of 13, (2, 3) 26
+        // files; a triple with (1, 3) ties at 4 and the smaller subset stays.
+        assert_eq!(split(&grid(&[1, 2, 13, 2])), [1, 3]);
+    }
+}
