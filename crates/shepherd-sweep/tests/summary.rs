@@ -523,3 +523,37 @@ fn more_facets_than_a_file_holds_are_split_by_the_fewest_axes_that_fit() {
     assert_eq!(svg.matches(r#"class="line""#).count(), 2);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_single_valued_axis_is_named_in_every_panel_title() {
+    // runs_csv with a `field` axis of one value before `policy`: it is no chart's x axis, but
+    // each panel of flock.n's chart says which field it shows.
+    let csv = runs_csv(true)
+        .replace("policy,flock.n", "field,policy,flock.n")
+        .lines()
+        .map(|l| {
+            let first = l.split(',').next().unwrap_or("");
+            if first.parse::<usize>().is_ok() {
+                // cell,run,seed,<field>,policy,…
+                let mut f: Vec<&str> = l.split(',').collect();
+                f.insert(3, "open");
+                f.join(",")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n";
+    let dir = scratch("single-valued", &csv);
+    report(&dir).unwrap();
+    for metric in ["steps", "success"] {
+        let svg = std::fs::read_to_string(dir.join(format!("chart-flock.n-{metric}.svg"))).unwrap();
+        assert!(svg.contains("field = open"), "{metric}: {svg}");
+    }
+    assert!(
+        !dir.join("chart-field-steps.svg").exists(),
+        "one value: no chart of its own"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
