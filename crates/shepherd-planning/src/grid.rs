@@ -232,6 +232,43 @@ mod tests {
             let (lo, hi) = (Vec2::ZERO, Vec2::new(hi.0, hi.1));
             prop_assert_eq!(CircleGrid::new(lo, hi, &items), CircleGrid::new_reference(lo, hi, &items));
         }
+
+        /// The layout covers the field and every circle's reach with a sliver to spare (each
+        /// bound strictly inside, by no more than a relative 1e-6), its cells are no larger than
+        /// the chosen side (`CELL_PER_REACH` of the mean reach, or the extent over `MAX_CELLS`)
+        /// and no more numerous than that side needs.
+        #[test]
+        fn the_layout_covers_everything_with_cells_of_the_chosen_side(
+            circles in prop::collection::vec((-50.0..250.0f64, -50.0..250.0f64, 0.01..80.0f64, 0.0..20.0f64), 0..40),
+            hi in (1.0..300.0f64, 1.0..300.0f64),
+        ) {
+            let items: Vec<Item> = circles
+                .iter()
+                .map(|&(x, y, r, off)| Item::new(Vec2::new(x, y), r + off, r))
+                .collect();
+            let field_hi = Vec2::new(hi.0, hi.1);
+            let (lo, h, nx, ny) = layout(Vec2::ZERO, field_hi, &items);
+            let (mut min, mut max) = (Vec2::ZERO, field_hi);
+            for it in &items {
+                min = min.min(it.center - it.reach);
+                max = max.max(it.center + it.reach);
+            }
+            let ext = max - min;
+            let slack = 1e-6 * ext.max_element().max(1.0);
+            let top = lo + Vec2::new(nx as f64, ny as f64) * h;
+            prop_assert!(lo.x < min.x && lo.y < min.y && lo.x > min.x - slack && lo.y > min.y - slack, "{lo} vs {min}");
+            prop_assert!(top.x > max.x && top.y > max.y, "{top} vs {max}");
+            prop_assert!((1..=MAX_CELLS).contains(&nx) && (1..=MAX_CELLS).contains(&ny));
+            let mean = if items.is_empty() {
+                ext.max_element()
+            } else {
+                items.iter().map(|i| i.reach).sum::<f64>() / items.len() as f64
+            };
+            let side = (CELL_PER_REACH * mean).max(ext.max_element() / MAX_CELLS as f64);
+            prop_assert!(h <= side * (1.0 + 1e-6), "cell {h} above the side {side}");
+            let needed = |e: f64| ((e * (1.0 + 1e-6) / side).ceil() as usize).clamp(1, MAX_CELLS);
+            prop_assert!(nx <= needed(ext.x) + 1 && ny <= needed(ext.y) + 1, "{nx} x {ny} cells for side {side}");
+        }
     }
 
     #[test]

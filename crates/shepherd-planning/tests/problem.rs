@@ -264,16 +264,20 @@ proptest! {
 
     /// Against a feasible incumbent whose length is the trial's own or within a few ulp of it
     /// (where the coarse and partial-length cuts must not misjudge), and against stage-1 /
-    /// stage-2 sized scenes: exact, or a loser answered by a loser.
+    /// stage-2 sized scenes, under both clearance checks: exact, or a loser answered by a
+    /// loser.
     #[test]
     fn evaluate_against_a_feasible_incumbent_of_about_the_same_length(
         circles in arb_circles(),
         offset in prop_oneof![Just(0.0), 0.0..20.0f64],
         x in prop::collection::vec(0.0..100.0f64, 6),
         ulps in -4i64..=4,
-        samples in prop_oneof![Just(100usize), 2usize..300],
+        samples in prop_oneof![Just(100usize), 2usize..300, 2usize..8],
+        check in prop_oneof![Just(ClearanceCheck::Samples), Just(ClearanceCheck::Segments)],
     ) {
-        let config = PathConfig { waypoints: 3, samples, ..PathConfig::default() };
+        // With few samples, a path clear at its samples often cuts a circle between them: the
+        // segments check must then not take the samples-only cuts.
+        let config = PathConfig { waypoints: 3, samples, check, ..PathConfig::default() };
         let p = PathProblem::new(v(5.0, 5.0), v(95.0, 90.0), &circles, offset, FIELD, config).unwrap();
         let exact = p.evaluate(&x).unwrap();
         let objective = f64::from_bits((exact.objective.to_bits() as i64 + ulps) as u64);
@@ -420,5 +424,44 @@ proptest! {
             shepherd_geom::point_segment_distance(c.center, w[0], w[1]) >= c.radius + offset
         }));
         prop_assert_eq!(clear, a.violation == 0.0);
+    }
+}
+
+/// Two samples (the start and the target) clear of a circle on the straight line between them:
+/// against a feasible incumbent, the segments check still finds the intrusion (the cuts that
+/// test samples only are for `ClearanceCheck::Samples`).
+#[test]
+fn a_feasible_incumbent_does_not_hide_an_intrusion_between_samples() {
+    let circle = Circle::new(v(50.0, 47.5), 5.0);
+    let incumbent = Evaluation {
+        objective: 1000.0,
+        violation: 0.0,
+    };
+    let x = [30.0, 30.0, 50.0, 50.0, 70.0, 70.0];
+    for (check, intrudes) in [
+        (ClearanceCheck::Samples, false),
+        (ClearanceCheck::Segments, true),
+    ] {
+        let config = PathConfig {
+            waypoints: 3,
+            samples: 2,
+            check,
+            ..PathConfig::default()
+        };
+        let p =
+            PathProblem::new(v(5.0, 5.0), v(95.0, 90.0), &[circle], 0.0, FIELD, config).unwrap();
+        let exact = p.evaluate(&x).unwrap();
+        let answer = p.evaluate_against(&x, &incumbent).unwrap();
+        assert_eq!(exact.violation > 0.0, intrudes, "{check:?}");
+        let order = if intrudes {
+            Ordering::Greater
+        } else {
+            Ordering::Less
+        };
+        assert_eq!(
+            feasibility_cmp(&answer, &incumbent),
+            order,
+            "{check:?}: {answer:?}"
+        );
     }
 }
