@@ -644,3 +644,68 @@ impl Problem for PathProblem {
         self.evaluate_cut(x, Some(incumbent))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FIELD: FieldBounds = FieldBounds::square(100.0);
+
+    /// The losing answers of the cuts against a feasible incumbent, each the one its pass
+    /// gives (the documentation of `evaluate_against_feasible`): a loser's value is free by
+    /// the contract, so only these pin that each cut takes effect (the plans are the same
+    /// without them; disabling the coarse length cut alone costs +9.7 % instructions on the
+    /// stage-2 benchmark, inside `.ci/icount.py`'s 10 % tolerance).
+    #[test]
+    fn each_cut_answers_a_loser_from_its_own_pass() {
+        let (s, t) = (Vec2::new(5.0, 5.0), Vec2::new(95.0, 90.0));
+        let circle = Circle::new(Vec2::new(50.0, 50.0), 4.0);
+        let p = PathProblem::new(s, t, &[circle], 0.0, FIELD, PathConfig::default()).unwrap();
+        let coarse_of = |x: &[f64]| {
+            let mut buf = vec![Vec2::ZERO; p.coarse.samples()];
+            p.coarse.sample_flat_into(s, x, t, &mut buf).unwrap();
+            buf
+        };
+        // Summed as the coarse pass does, in order from 0.
+        let chords_of = |q: &[Vec2]| q.windows(2).fold(0.0, |a, w| a + w[0].distance(w[1]));
+        let feasible = |objective| Evaluation {
+            objective,
+            violation: 0.0,
+        };
+        // A zig-zag far longer than the incumbent: lost on the coarse chords.
+        let zigzag = [90.0, 10.0, 10.0, 90.0, 90.0, 10.0];
+        let chords = chords_of(&coarse_of(&zigzag));
+        let e = p.evaluate_against(&zigzag, &feasible(130.0)).unwrap();
+        assert!(chords > 130.0);
+        assert_eq!(
+            (e.objective.to_bits(), e.violation),
+            (chords.to_bits(), f64::INFINITY)
+        );
+        // Through the circle's centre and short: lost on a coarse sample, length not summed.
+        let through = [35.0, 35.0, 50.0, 50.0, 65.0, 65.0];
+        assert!(coarse_of(&through).iter().any(|&q| p.violates(q)));
+        let e = p.evaluate_against(&through, &feasible(1e6)).unwrap();
+        assert_eq!((e.objective, e.violation), (0.0, f64::INFINITY));
+        // Clear and a little longer than the incumbent: the coarse chords pass, the full sum
+        // stops at the first partial length above it (here the last segment's), a loser.
+        let around = [20.0, 60.0, 40.0, 75.0, 70.0, 85.0];
+        let exact = p.evaluate(&around).unwrap();
+        assert_eq!(exact.violation, 0.0);
+        let best = exact.objective - 1e-3;
+        assert!(chords_of(&coarse_of(&around)) <= best);
+        let e = p.evaluate_against(&around, &feasible(best)).unwrap();
+        assert!(
+            e.objective > best && e.objective <= exact.objective,
+            "{e:?} vs {exact:?}"
+        );
+        assert_eq!(e.violation, f64::INFINITY);
+        // Equal to the incumbent: the exact evaluation (a tie wins).
+        let e = p
+            .evaluate_against(&around, &feasible(exact.objective))
+            .unwrap();
+        assert_eq!(
+            (e.objective.to_bits(), e.violation),
+            (exact.objective.to_bits(), 0.0)
+        );
+    }
+}
