@@ -690,7 +690,7 @@ mod tests {
         // stops at the first partial length above it (here the last segment's), a loser.
         let around = [20.0, 60.0, 40.0, 75.0, 70.0, 85.0];
         let exact = p.evaluate(&around).unwrap();
-        assert_eq!(exact.violation, 0.0);
+        assert_eq!(exact.violation.to_bits(), 0.0f64.to_bits());
         let best = exact.objective - 1e-3;
         assert!(chords_of(&coarse_of(&around)) <= best);
         let e = p.evaluate_against(&around, &feasible(best)).unwrap();
@@ -698,7 +698,7 @@ mod tests {
             e.objective > best && e.objective <= exact.objective,
             "{e:?} vs {exact:?}"
         );
-        assert_eq!(e.violation, f64::INFINITY);
+        assert_eq!(e.violation.to_bits(), f64::INFINITY.to_bits());
         // Equal to the incumbent: the exact evaluation (a tie wins).
         let e = p
             .evaluate_against(&around, &feasible(exact.objective))
