@@ -215,6 +215,26 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    /// Up to 40 circles of radius 0.01–80 and reach up to 20 more, centred in and around a
+    /// field of up to 300 × 300.
+    fn arb_items() -> impl Strategy<Value = Vec<Item>> {
+        prop::collection::vec(
+            (
+                -50.0..250.0f64,
+                -50.0..250.0f64,
+                0.01..80.0f64,
+                0.0..20.0f64,
+            ),
+            0..40,
+        )
+        .prop_map(|circles| {
+            circles
+                .iter()
+                .map(|&(x, y, r, off)| Item::new(Vec2::new(x, y), r + off, r))
+                .collect()
+        })
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(256))]
 
@@ -222,13 +242,9 @@ mod tests {
         /// circle: the same cells, the same circles in the same order.
         #[test]
         fn bounding_box_construction_equals_the_reference(
-            circles in prop::collection::vec((-50.0..250.0f64, -50.0..250.0f64, 0.01..80.0f64, 0.0..20.0f64), 0..40),
+            items in arb_items(),
             hi in (1.0..300.0f64, 1.0..300.0f64),
         ) {
-            let items: Vec<Item> = circles
-                .iter()
-                .map(|&(x, y, r, off)| Item::new(Vec2::new(x, y), r + off, r))
-                .collect();
             let (lo, hi) = (Vec2::ZERO, Vec2::new(hi.0, hi.1));
             prop_assert_eq!(CircleGrid::new(lo, hi, &items), CircleGrid::new_reference(lo, hi, &items));
         }
@@ -239,13 +255,9 @@ mod tests {
         /// and no more numerous than that side needs.
         #[test]
         fn the_layout_covers_everything_with_cells_of_the_chosen_side(
-            circles in prop::collection::vec((-50.0..250.0f64, -50.0..250.0f64, 0.01..80.0f64, 0.0..20.0f64), 0..40),
+            items in arb_items(),
             hi in (1.0..300.0f64, 1.0..300.0f64),
         ) {
-            let items: Vec<Item> = circles
-                .iter()
-                .map(|&(x, y, r, off)| Item::new(Vec2::new(x, y), r + off, r))
-                .collect();
             let field_hi = Vec2::new(hi.0, hi.1);
             let (lo, h, nx, ny) = layout(Vec2::ZERO, field_hi, &items);
             let (mut min, mut max) = (Vec2::ZERO, field_hi);
