@@ -244,26 +244,12 @@ impl Lane {
                 *s = self.d2[j].to_bits();
             }
             let tau_bits = *sel.select_nth_unstable(k - b.below - 1).1;
-            let mut count = b.below;
-            let mut ties = 0;
-            let mut tie = 0;
-            for &j in idx {
-                let d = self.d2[j].to_bits();
-                count += usize::from(d < tau_bits);
-                if d == tau_bits {
-                    ties += 1;
-                    tie = if ties == 1 { j } else { tie };
-                }
-            }
-            (rep, tau_bits, count, (ties == 1).then_some(tie))
+            let d2 = &self.d2;
+            let (count, tie) = below_and_tie(idx.iter().map(|&j| (j, d2[j])), b.below, tau_bits);
+            (rep, tau_bits, count, tie)
         } else {
             let rep = self.repulsion(i, r_a2);
-            for (s, &d) in self.sel.iter_mut().zip(&self.d2) {
-                *s = d.to_bits();
-            }
-            let tau_bits = *self.sel.select_nth_unstable(k - 1).1;
-            // The selection leaves the smaller ones (and some equal) before the k-th.
-            let count = self.sel[..k - 1].iter().filter(|&&d| d < tau_bits).count();
+            let (tau_bits, count) = select_over_all(&self.d2, &mut self.sel, k);
             (rep, tau_bits, count, None)
         };
         let tau = f64::from_bits(tau_bits);
@@ -277,22 +263,7 @@ impl Lane {
             let near = if d < tau { 1.0 } else { 0.0 };
             sum += s * near;
         }
-        // Then the ties at τ in index order (at least one: the k-th itself).
-        match tie {
-            Some(j) if count + 1 == k => sum += sheep[j],
-            _ => {
-                let mut count = count;
-                for (&s, &d) in sheep.iter().zip(&self.d2) {
-                    if count == k {
-                        break;
-                    }
-                    if d.to_bits() == tau_bits {
-                        sum += s;
-                        count += 1;
-                    }
-                }
-            }
-        }
+        let sum = add_ties(sum, sheep, &self.d2, (tau_bits, count, tie), k);
         (rep, sum / k as f64)
     }
 }
@@ -317,6 +288,49 @@ fn below_and_tie(
         }
     }
     (count, (ties == 1).then_some(tie))
+}
+
+/// The `k`-th smallest of all the squared distances `d2` (its bits) and how many are below
+/// it, by a selection over all of them (`sel`: scratch of at least `d2.len()`).
+#[inline]
+fn select_over_all(d2: &[f64], sel: &mut [u64], k: usize) -> (u64, usize) {
+    let sel = &mut sel[..d2.len()];
+    for (s, &d) in sel.iter_mut().zip(d2) {
+        *s = d.to_bits();
+    }
+    let tau_bits = *sel.select_nth_unstable(k - 1).1;
+    // The selection leaves the smaller ones (and some equal) before the k-th.
+    let count = sel[..k - 1].iter().filter(|&&d| d < tau_bits).count();
+    (tau_bits, count)
+}
+
+/// `sum` (of the sheep below `τ`, in index order) plus the sheep at `τ` in index order until
+/// `k` are summed (at least one: the `k`-th itself); `picked`: `τ`'s bits, the count below
+/// it and the index at `τ` if only one is there.
+#[inline]
+fn add_ties(
+    mut sum: Vec2,
+    sheep: &[Vec2],
+    d2: &[f64],
+    (tau_bits, count, tie): (u64, usize, Option<usize>),
+    k: usize,
+) -> Vec2 {
+    match tie {
+        Some(j) if count + 1 == k => sum += sheep[j],
+        _ => {
+            let mut count = count;
+            for (&s, &d) in sheep.iter().zip(d2) {
+                if count == k {
+                    break;
+                }
+                if d.to_bits() == tau_bits {
+                    sum += s;
+                    count += 1;
+                }
+            }
+        }
+    }
+    sum
 }
 
 /// The band hint after a selection found the `k`-th squared distance `tau`: centred on `√τ`,
@@ -649,12 +663,7 @@ impl StepContext<'_> {
                 let (count, tie) = below_and_tie(idx.iter().map(|&j| (j, row[j])), below, tau_bits);
                 (tau_bits, count, tie)
             } else {
-                let sel = &mut lane.sel[..n];
-                for (s, &d) in sel.iter_mut().zip(row) {
-                    *s = d.to_bits();
-                }
-                let tau_bits = *sel.select_nth_unstable(k - 1).1;
-                let count = sel[..k - 1].iter().filter(|&&d| d < tau_bits).count();
+                let (tau_bits, count) = select_over_all(row, &mut lane.sel, k);
                 (tau_bits, count, None)
             };
             tau[l] = f64::from_bits(tau_bits);
@@ -679,25 +688,8 @@ impl StepContext<'_> {
             let (disturbed, dog_rep, obst) = forces[l];
             let (coin, noise_u) = draws[l];
             let force = if disturbed {
-                let (tau_bits, count, tie) = picked[l];
                 let row = &lane.dt[l * n..(l + 1) * n];
-                let mut sum = Vec2::new(sx[l], sy[l]);
-                // Then the ties at τ in index order (at least one: the k-th itself).
-                match tie {
-                    Some(j) if count + 1 == k => sum += self.sheep[j],
-                    _ => {
-                        let mut count = count;
-                        for (&s, d) in self.sheep.iter().zip(row) {
-                            if count == k {
-                                break;
-                            }
-                            if d.to_bits() == tau_bits {
-                                sum += s;
-                                count += 1;
-                            }
-                        }
-                    }
-                }
+                let sum = add_ties(Vec2::new(sx[l], sy[l]), self.sheep, row, picked[l], k);
                 let lcm = sum / k as f64;
                 self.disturbed_force(i, lcm, reps[l], dog_rep, noise_u, obst)
             } else {

@@ -52,6 +52,30 @@ pub fn senses(w: &WorldView<'_>, dog: usize, radius: Option<f64>, s: Vec2) -> bo
     radius.is_none_or(|r| s.distance_squared(w.dogs[dog]) < r * r)
 }
 
+/// The sheep outside the goal region as `(index, squared distance from the goal's centre)`,
+/// farthest first and, among equal distances, lower index first (the order in which
+/// [`farthest_from_goal`] prefers them), at most `at_most` of them: with fewer than all, they
+/// are selected in `O(N)` before the few are sorted.
+pub fn farthest_first(w: &WorldView<'_>, at_most: usize) -> Vec<(usize, f64)> {
+    let goal = w.goal.region.center;
+    let mut order: Vec<(usize, f64)> = w
+        .sheep
+        .iter()
+        .enumerate()
+        .filter(|&(_, &s)| !w.goal.within(s))
+        .map(|(i, &s)| (i, s.distance_squared(goal)))
+        .collect();
+    let cmp = |a: &(usize, f64), b: &(usize, f64)| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0));
+    if at_most == 0 {
+        order.clear();
+    } else if order.len() > at_most {
+        order.select_nth_unstable_by(at_most - 1, cmp);
+        order.truncate(at_most);
+    }
+    order.sort_unstable_by(cmp);
+    order
+}
+
 /// The sheep farthest from the goal (ties: the lower index) among those `keep` accepts that
 /// are outside the goal region, with `None` when there is none. `keep` is asked only about a
 /// sheep farther from the goal than the best kept so far (so a costly `keep` runs on few).

@@ -59,23 +59,32 @@ fn distinct(listed: &[(&CellStats, &Vec<String>)], a: usize) -> usize {
     v.len()
 }
 
+/// The distinct keys in order of first appearance, each with the positions (in `keys`'
+/// order) that have it.
+fn group_by<'a>(keys: impl Iterator<Item = Vec<&'a str>>) -> Vec<(Vec<&'a str>, Vec<usize>)> {
+    let mut groups: Vec<(Vec<&str>, Vec<usize>)> = Vec::new();
+    for (j, key) in keys.enumerate() {
+        match groups.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, members)) => members.push(j),
+            None => groups.push((key, vec![j])),
+        }
+    }
+    groups
+}
+
 /// The positions in `fixed` (the facet axes, `keys[f][p]` the value of facet `f`'s `p`-th) of
 /// the axes to split the facets by: the subset giving the fewest files in which no file has
 /// more than `MAX_FACETS` facets, then the smallest, then the first in axis order; empty when
 /// the facets fit one file.
 fn split_axes(keys: &[Vec<&str>], fixed: usize) -> Vec<usize> {
     let fits = |subset: &[usize]| -> Option<usize> {
-        let mut groups: Vec<(Vec<&str>, usize)> = Vec::new();
-        for key in keys {
-            let g: Vec<&str> = subset.iter().map(|&p| key[p]).collect();
-            match groups.iter_mut().find(|(k, _)| *k == g) {
-                Some((_, n)) => *n += 1,
-                None => groups.push((g, 1)),
-            }
-        }
+        let groups = group_by(
+            keys.iter()
+                .map(|key| subset.iter().map(|&p| key[p]).collect()),
+        );
         groups
             .iter()
-            .all(|(_, n)| *n <= MAX_FACETS)
+            .all(|(_, members)| members.len() <= MAX_FACETS)
             .then_some(groups.len())
     };
     if keys.len() <= MAX_FACETS {
@@ -157,14 +166,11 @@ pub(crate) fn charts(t: &RunsTable, st: &Stats) -> (Vec<ChartFile>, Vec<String>)
             .filter(|&i| i != k && Some(i) != series_axis)
             .filter(|&i| !(multi[i] && determines(&listed, k, i) && !determines(&listed, i, k)))
             .collect();
-        let mut facets: Vec<(Vec<&str>, Vec<usize>)> = Vec::new();
-        for (j, (_, v)) in listed.iter().enumerate() {
-            let key: Vec<&str> = fixed_axes.iter().map(|&i| v[i].as_str()).collect();
-            match facets.iter_mut().find(|(f, _)| *f == key) {
-                Some((_, m)) => m.push(j),
-                None => facets.push((key, vec![j])),
-            }
-        }
+        let facets = group_by(
+            listed
+                .iter()
+                .map(|(_, v)| fixed_axes.iter().map(|&i| v[i].as_str()).collect()),
+        );
         // Split into parts when there are more facets than a file holds.
         let varying: Vec<usize> = (0..fixed_axes.len())
             .filter(|&p| multi[fixed_axes[p]])
@@ -177,14 +183,11 @@ pub(crate) fn charts(t: &RunsTable, st: &Stats) -> (Vec<ChartFile>, Vec<String>)
             .into_iter()
             .map(|q| varying[q])
             .collect();
-        let mut parts: Vec<(Vec<&str>, Vec<usize>)> = Vec::new();
-        for (f, (key, _)) in facets.iter().enumerate() {
-            let g: Vec<&str> = split.iter().map(|&p| key[p]).collect();
-            match parts.iter_mut().find(|(k, _)| *k == g) {
-                Some((_, m)) => m.push(f),
-                None => parts.push((g, vec![f])),
-            }
-        }
+        let parts = group_by(
+            facets
+                .iter()
+                .map(|(key, _)| split.iter().map(|&p| key[p]).collect()),
+        );
         for metric in ["steps", "success"] {
             for (p, (values, members)) in parts.iter().enumerate() {
                 let charts: Vec<LineChart> = members

@@ -2,7 +2,7 @@
 //! herdability in complex multiagent systems", Phys. Rev. Research 6, L032012).
 
 use crate::config::TeamConfig;
-use crate::geometry::senses;
+use crate::geometry::{farthest_first, senses};
 use crate::strategy::chase;
 use shepherd_flock::{DogRecord, WorldView};
 
@@ -23,7 +23,7 @@ use shepherd_flock::{DogRecord, WorldView};
 pub(crate) fn plan(w: &WorldView<'_>, config: &TeamConfig, out: &mut [DogRecord]) {
     let xi = config.exclusion_radius.unwrap_or(w.params.sheep_dog_range);
     let xi2 = xi * xi;
-    let order = farthest_first(w);
+    let order = farthest_first(w, w.sheep.len());
     let mut near = Vec::new();
     for (i, rec) in out.iter_mut().enumerate() {
         let me = w.dogs[i];
@@ -36,27 +36,11 @@ pub(crate) fn plan(w: &WorldView<'_>, config: &TeamConfig, out: &mut [DogRecord]
                 .map(|(_, &d)| d),
         );
         let radius = config.dogs.get(i).and_then(|p| p.sensing_radius);
-        let target = order.iter().map(|&(_, j)| j).find(|&j| {
+        let target = order.iter().map(|&(j, _)| j).find(|&j| {
             let s = w.sheep[j];
             let mine = s.distance_squared(me);
             senses(w, i, radius, s) && !near.iter().any(|d| d.distance_squared(s) < mine)
         });
         *rec = target.map_or_else(DogRecord::default, |j| chase(w, j));
     }
-}
-
-/// The sheep outside the goal region as `(squared distance from the goal's centre, index)`,
-/// farthest first and, among equal distances, lower index first: the order in which
-/// `farthest_from_goal`'s strict comparison in index order would prefer them.
-fn farthest_first(w: &WorldView<'_>) -> Vec<(f64, usize)> {
-    let goal = w.goal.region.center;
-    let mut order: Vec<(f64, usize)> = w
-        .sheep
-        .iter()
-        .enumerate()
-        .filter(|&(_, &s)| !w.goal.within(s))
-        .map(|(j, &s)| (s.distance_squared(goal), j))
-        .collect();
-    order.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-    order
 }

@@ -8,7 +8,7 @@
 //! idle (stays); a sheep's sector is by its angle about the goal; the push point is the
 //! model's collecting point behind the sheep on the ray from the goal.
 
-use crate::geometry::{angle_about, wrap_angle};
+use crate::geometry::{angle_about, farthest_first, wrap_angle};
 use crate::strategy::{chase, State};
 use shepherd_flock::{DogRecord, WorldView};
 use std::f64::consts::{PI, TAU};
@@ -163,20 +163,8 @@ pub(crate) fn plan_peer(w: &WorldView<'_>, out: &mut [DogRecord]) {
 /// first, each by the nearest herder still free, so no two herders chase one target.
 pub(crate) fn plan_global(w: &WorldView<'_>, out: &mut [DogRecord]) {
     let m = w.dogs.len();
-    let goal = w.goal.region.center;
-    let mut targets: Vec<(usize, f64)> = w
-        .sheep
-        .iter()
-        .enumerate()
-        .filter(|(_, &s)| !w.goal.within(s))
-        .map(|(i, &s)| (i, s.distance_squared(goal)))
-        .collect();
-    // Only the M farthest matter: select them in O(N), then order them.
-    if targets.len() > m {
-        targets.select_nth_unstable_by(m - 1, |a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
-        targets.truncate(m);
-    }
-    targets.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+    // Only the M farthest matter.
+    let targets = farthest_first(w, m);
     let mut free: Vec<bool> = vec![true; m];
     for (i, _) in targets {
         let s = w.sheep[i];
