@@ -1,13 +1,31 @@
 //! Debugging aid: one UNSWDST1 run of a scenario file, printed every K steps (the policy's stage,
 //! the dog's mode and position, the GCM's distance to the goal, the sheep in the goal, the
-//! furthest sheep from the GCM):
+//! furthest sheep from the GCM, the stage-2 sub-goal, the point the dog was told to head for):
 //! `cargo run --release -p shepherd-experiments --example trace_run -- CONFIG SEED [K] [N]`
 //! (`N` overrides the flock size).
 
 use shepherd_experiments::{initial_setup, Scenario};
-use shepherd_flock::Simulation;
+use shepherd_flock::{ChaCha8Rng, DogCommand, HerdingPolicy, Simulation, WorldView};
 use shepherd_planning::Unswdst1Policy;
 use std::path::Path;
+
+/// The policy, with the last command it gave (printed as the dog's target).
+struct Traced {
+    policy: Unswdst1Policy,
+    last: Option<DogCommand>,
+}
+
+impl HerdingPolicy for Traced {
+    fn decide(&mut self, world: &WorldView<'_>, dog: usize, rng: &mut ChaCha8Rng) -> DogCommand {
+        let cmd = self.policy.decide(world, dog, rng);
+        self.last = Some(cmd);
+        cmd
+    }
+
+    fn name(&self) -> &str {
+        self.policy.name()
+    }
+}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -23,12 +41,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut sim = Simulation::new(setup, seed)?;
     let mut config = scenario.planner.clone();
     config.navigation = scenario.navigation_config();
-    let mut policy = Unswdst1Policy::new(config, scenario.planning_bounds())?;
-    println!("step stage mode dog gcm→goal in_goal max_from_gcm");
+    let mut traced = Traced {
+        policy: Unswdst1Policy::new(config, scenario.planning_bounds())?,
+        last: None,
+    };
+    println!("step stage mode dog gcm→goal in_goal max_from_gcm sub_goal dog_target");
     let mut last_plan = None;
     let cap = sim.goal().max_steps;
     while !sim.is_success() && sim.steps() < cap {
-        sim.step(&mut policy);
+        sim.step(&mut traced);
+        let policy = &traced.policy;
         let view = sim.view();
         if let Some(p) = policy.last_stage2_plan() {
             if last_plan != Some(p.step) {
@@ -53,8 +75,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .iter()
                 .map(|s| s.distance(gcm))
                 .fold(0.0, f64::max);
+            let sub = policy
+                .current_sub_goal()
+                .map_or("-".to_string(), |q| format!("({:.1}, {:.1})", q.x, q.y));
+            let target = traced
+                .last
+                .and_then(|c| c.target)
+                .map_or("-".to_string(), |q| format!("({:.1}, {:.1})", q.x, q.y));
             println!(
-                "{:5} {:?} {:?} ({:.1}, {:.1}) {:.1} {}/{} {:.1}",
+                "{:5} {:?} {:?} ({:.1}, {:.1}) {:.1} {}/{} {:.1} {} {}",
                 sim.steps(),
                 policy.stage(),
                 sim.dog_modes()[0],
@@ -63,10 +92,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 gcm.distance(goal.center),
                 in_goal,
                 view.sheep.len(),
-                far
+                far,
+                sub,
+                target
             );
         }
     }
-    println!("{:?}", policy.stats());
+    println!("{:?}", traced.policy.stats());
     Ok(())
 }

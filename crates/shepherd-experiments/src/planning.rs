@@ -448,12 +448,13 @@ mod tests {
 
     #[test]
     fn a_detour_round_the_other_side_is_named() {
-        // The seed the CLI uses for 13 large: stage 1 ends 1.30 × the optimum, round the
-        // other side of the flock (measured with `shepherd plan --stage 1`).
+        // Run 3 of 13 large: stage 1 ends 1.46 × the optimum, round the other side of the
+        // flock (measured with `shepherd plan --stage 1`; run 0, the CLI's default seed, ends
+        // 1.16 × it, round the other side of one obstacle).
         let s = shepherd_scenario::builtin::table2("13 large").unwrap();
-        let p = plan_initial(&s, PlanStage::Stage1, crate::run_seed(s.seed, 0)).unwrap();
+        let p = plan_initial(&s, PlanStage::Stage1, crate::run_seed(s.seed, 3)).unwrap();
         let ratio = p.ratio().unwrap();
-        assert!(ratio > 1.2, "{ratio}");
+        assert!(ratio > 1.4, "{ratio}");
         let sides = p.other_side().unwrap();
         // The sheep's safety circles come first: the flock is passed on the other side.
         assert!(sides.iter().any(|&i| i < s.flock.n), "{sides:?}");

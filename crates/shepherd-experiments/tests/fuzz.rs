@@ -265,6 +265,10 @@ const PLANNER_ENTRIES: &[(&str, &[&str])] = &[
             "\"\"\"one\nline\"\"\"",
         ],
     ),
+    (
+        "stage1_aim",
+        &["\"goal\"", "\"flock_path\"", "\"sideways\"", "0"],
+    ),
     ("cap_flock_radius", &["false", "0"]),
     ("flock_radius_pad", &["-1", "1e6", "2"]),
     ("lookahead_extra", &["-1", "nan", "5"]),

@@ -72,8 +72,8 @@ pub use navigate::{
 pub use optimizer::{penalised, Optimizer};
 pub use planner::{plan, ExactComparison, PlanReport, PlannerConfig, Stage1Scene, Stage2Scene};
 pub use policy::{
-    place_driving_point, DrivingPointRule, PlanStage, PolicyPlan, ResolvedSettings, Stage1Pace,
-    Unswdst1Config, Unswdst1Policy, Unswdst1Stats,
+    place_driving_point, DrivingPointRule, PlanStage, PolicyPlan, ResolvedSettings, Stage1Aim,
+    Stage1Pace, Unswdst1Config, Unswdst1Policy, Unswdst1Stats,
 };
 pub use problem::{ClearanceCheck, PathConfig, PathProblem, MAX_CIRCLES, MAX_SAMPLES};
 pub use scenes::{random_scene, RandomScene};

@@ -13,8 +13,8 @@ use shepherd_flock::{
     Simulation, SuccessCriterion, Vec2, WorldView,
 };
 use shepherd_planning::{
-    place_driving_point, DrivingPointRule, FieldBounds, InitialPaths, NavigationConfig, PlanStage,
-    Stage1Pace, Unswdst1Config, Unswdst1Policy,
+    exact_shortest_path, place_driving_point, DrivingPointRule, FieldBounds, InitialPaths,
+    NavigationConfig, PathPiece, PlanStage, Stage1Aim, Stage1Pace, Unswdst1Config, Unswdst1Policy,
 };
 
 const FIELD: FieldBounds = layouts::FIELD;
@@ -398,8 +398,14 @@ fn in_stage2() -> (Unswdst1Policy, World, ChaCha8Rng) {
     in_stage2_with(Unswdst1Config::default())
 }
 
-/// [`in_stage2`] with the policy's settings `config`.
+/// [`in_stage2`] with the policy's settings `config`, stage 1 aimed at the goal (the dog is put
+/// at the paper's driving point; with the default aim the obstacle at (45, 45) would turn the
+/// driving point away from it).
 fn in_stage2_with(config: Unswdst1Config) -> (Unswdst1Policy, World, ChaCha8Rng) {
+    let config = Unswdst1Config {
+        stage1_aim: Stage1Aim::Goal,
+        ..config
+    };
     let mut w = World::new(gathered(Vec2::new(80.0, 80.0)), Vec2::ZERO, few_obstacles());
     let inflated: Vec<Circle> = w
         .obstacles
@@ -778,6 +784,70 @@ fn open_field_stage1_searches_beyond_the_field() {
         let plan = p.last_stage1_plan().unwrap();
         assert!(plan.waypoints().iter().all(|q| FIELD.contains(*q)));
     }
+}
+
+/// A flock at (80, 80) and, between it and the goal at the origin, a wall of eleven
+/// overlapping obstacles along x + y = 100 from (0, 100) to (100, 0): the flock's way to the
+/// goal first heads for one end of the wall, about 60° off the straight line.
+fn walled_off_goal() -> World {
+    let wall = (-5..=5)
+        .map(|t| {
+            Circle::new(
+                Vec2::new(50.0 + 10.0 * t as f64, 50.0 - 10.0 * t as f64),
+                8.0,
+            )
+        })
+        .collect();
+    World::new(
+        gathered(Vec2::new(80.0, 80.0)),
+        Vec2::new(190.0, 10.0),
+        wall,
+    )
+}
+
+#[test]
+fn stage1_aim_puts_the_dog_behind_the_flock_for_its_way_to_the_goal() {
+    let w = walled_off_goal();
+    let view = w.view();
+    let g = view.gcm;
+    let angle = |a: Vec2, b: Vec2| a.angle_to(b).abs().to_degrees();
+    let driving_point = |aim: Stage1Aim| {
+        let config = Unswdst1Config {
+            stage1_aim: aim,
+            ..Unswdst1Config::default()
+        };
+        let mut p = Unswdst1Policy::new(config, FIELD).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        assert_eq!(p.decide(&view, 0, &mut rng).mode, DogMode::FollowingPath);
+        p.last_stage1_plan().unwrap().target
+    };
+    // The paper's: on the ray from the goal through the GCM.
+    let paper = driving_point(Stage1Aim::Goal);
+    assert!(angle(paper - g, g - Vec2::ZERO) < 1e-9);
+    // The default: opposite the first leg of the flock's shortest way to the goal (the flock
+    // radius 9.2 is the spread 4.2 plus the obstacle range 5), far off the goal's ray.
+    assert_eq!(Unswdst1Config::default().stage1_aim, Stage1Aim::FlockPath);
+    let aimed = driving_point(Stage1Aim::FlockPath);
+    let way = exact_shortest_path(g, Vec2::ZERO, &w.obstacles, 9.2).unwrap();
+    let PathPiece::Segment { from, to } = way.pieces[0] else {
+        panic!("the way starts with a segment: {:?}", way.pieces[0]);
+    };
+    assert!(from.distance(g) < 1e-9);
+    assert!(angle(g - aimed, to - g) < 5.0, "{aimed}");
+    assert!(angle(aimed - g, g - Vec2::ZERO) > 30.0, "{aimed}");
+    // Both at the same distance from the GCM: the spread plus r_s plus the margin.
+    assert!((aimed.distance(g) - paper.distance(g)).abs() < 1e-9);
+    // Nothing in the way: the straight line to the goal, as the paper's.
+    let open = World::new(
+        gathered(Vec2::new(80.0, 80.0)),
+        Vec2::new(190.0, 10.0),
+        vec![],
+    );
+    let mut p = policy();
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    p.decide(&open.view(), 0, &mut rng);
+    let target = p.last_stage1_plan().unwrap().target;
+    assert!(angle(target - g, g - Vec2::ZERO) < 1e-9, "{target}");
 }
 
 #[test]

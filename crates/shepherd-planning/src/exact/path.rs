@@ -84,6 +84,20 @@ pub struct ExactPath {
 }
 
 impl ExactPath {
+    /// The point at arc length `s` from the start (the start for `s ≤ 0`, the target for
+    /// `s ≥ length`); `None` for a path with no pieces (start = target).
+    pub fn point_at_arc(&self, s: f64) -> Option<Vec2> {
+        let mut left = s.max(0.0);
+        for piece in &self.pieces {
+            let l = piece.length();
+            if left <= l {
+                return Some(piece.point_at(if l > 0.0 { left / l } else { 0.0 }));
+            }
+            left -= l;
+        }
+        self.pieces.last().map(PathPiece::end)
+    }
+
     /// A polyline through the path: segment end points, and arcs subdivided so that no chord
     /// spans more than `max_step` of arc length (`max_step > 0`). Starts at the start and ends
     /// at the target.
@@ -111,5 +125,55 @@ impl ExactPath {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    /// A segment of length 3, a quarter circle of radius 2 (length π), a segment of length 1.
+    fn hook() -> ExactPath {
+        let pieces = vec![
+            PathPiece::Segment {
+                from: Vec2::new(-3.0, 0.0),
+                to: Vec2::ZERO,
+            },
+            PathPiece::Arc {
+                center: Vec2::new(0.0, 2.0),
+                radius: 2.0,
+                start_angle: -FRAC_PI_2,
+                sweep: FRAC_PI_2,
+            },
+            PathPiece::Segment {
+                from: Vec2::new(2.0, 2.0),
+                to: Vec2::new(2.0, 3.0),
+            },
+        ];
+        ExactPath {
+            length: 3.0 + std::f64::consts::PI + 1.0,
+            pieces,
+        }
+    }
+
+    #[test]
+    fn point_at_arc_walks_the_pieces_in_order() {
+        let p = hook();
+        let at = |s: f64| p.point_at_arc(s).unwrap();
+        assert!(at(-1.0).distance(Vec2::new(-3.0, 0.0)) < 1e-12);
+        assert!(at(1.5).distance(Vec2::new(-1.5, 0.0)) < 1e-12);
+        assert!(at(3.0).distance(Vec2::ZERO) < 1e-12);
+        // Half-way round the arc: 45° from its start, at the centre plus 2·(sin 45°, −cos 45°).
+        let half = 3.0 + std::f64::consts::FRAC_PI_2;
+        let h = std::f64::consts::FRAC_1_SQRT_2 * 2.0;
+        assert!(at(half).distance(Vec2::new(h, 2.0 - h)) < 1e-12);
+        assert!(at(p.length - 0.5).distance(Vec2::new(2.0, 2.5)) < 1e-12);
+        assert!(at(p.length + 7.0).distance(Vec2::new(2.0, 3.0)) < 1e-12);
+        let empty = ExactPath {
+            length: 0.0,
+            pieces: vec![],
+        };
+        assert_eq!(empty.point_at_arc(1.0), None);
     }
 }

@@ -27,6 +27,22 @@ pub enum Stage1Pace {
     OneSamplePerStep,
 }
 
+/// Which way the stage-1 driving point faces the flock: the ray it lies on ends at this point
+/// and passes through the GCM.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stage1Aim {
+    /// The goal's centre: the paper's driving point, behind the flock as seen from the goal.
+    Goal,
+    /// The flock's first sub-goal on the exact shortest flock path to the goal (the point
+    /// `r_a·√N + lookahead_extra` along it, or the goal if the path is shorter; the goal if
+    /// no such path is found): the dog arrives behind the flock for the way stage 2 will
+    /// drive it, instead of walking round the flock first (planning README, "The stage-1
+    /// aim"). Where nothing blocks the straight line it is the goal's ray, as the paper's.
+    #[default]
+    FlockPath,
+}
+
 /// Settings of the UNSWDST1 policy. `Default` gives the paper's DE budget (population 30,
 /// 150 generations, `D = 3`, `P = 100`) and the decisions documented on each field.
 ///
@@ -136,6 +152,8 @@ pub struct Unswdst1Config {
     pub stage1_exit_angle_deg: Option<f64>,
     /// Stage 1: how fast the dog moves along its planned path (see [`Stage1Pace`]).
     pub stage1_pace: Stage1Pace,
+    /// Stage 1: which way the driving point faces the flock (see [`Stage1Aim`]).
+    pub stage1_aim: Stage1Aim,
     /// Stage 1: give up and start stage 2 once stage 1 has lasted this many times the steps
     /// its first feasible plan needs at `δ_s` (plus 20), so that replans among dense
     /// obstacles, each round a different side, cannot keep the dog away from the flock while
@@ -219,6 +237,7 @@ impl Default for Unswdst1Config {
             stuck_lookahead: true,
             stage1_exit_angle_deg: None,
             stage1_pace: Stage1Pace::DogStep,
+            stage1_aim: Stage1Aim::FlockPath,
             stage1_timeout_factor: 2.0,
             cap_flock_radius: true,
             flock_radius_pad: None,

@@ -6,7 +6,7 @@ mod config;
 mod driving;
 mod lookahead;
 
-pub use config::{ResolvedSettings, Stage1Pace, Unswdst1Config};
+pub use config::{ResolvedSettings, Stage1Aim, Stage1Pace, Unswdst1Config};
 pub use driving::{place_driving_point, DrivingPointRule};
 
 use crate::bounds::FieldBounds;
@@ -368,7 +368,17 @@ pub struct Unswdst1Policy {
     sub_goal: Option<Vec2>,
     /// The lookahead's state ([`Unswdst1Config::stuck_lookahead`]).
     lookahead: lookahead::Lookahead,
+    /// Until this step a walk round the flock routes round the plain obstacles without
+    /// trying the grown ones first ([`AROUND_PLAIN_STEPS`]).
+    around_plain_until: u64,
 }
+
+/// Steps a walk round the flock keeps to the plain obstacles once the grown ones closed every
+/// way. Without it the dog chattered: a step along the plain route (the short way round) took
+/// it where the grown obstacles left a way open — the long way round, the other direction —
+/// and a step along that brought it back (measured: 06-dense N = 80 under Strömbom's
+/// parameters, the dog within 3 of one point for 1 400 steps, the flock never driven).
+const AROUND_PLAIN_STEPS: u64 = 20;
 
 /// The box `b` grown to contain `p`.
 fn including(b: FieldBounds, p: Vec2) -> FieldBounds {
@@ -463,6 +473,7 @@ impl Unswdst1Policy {
             stage1_spacing: None,
             sub_goal: None,
             lookahead: lookahead::Lookahead::default(),
+            around_plain_until: 0,
         }
     }
 
@@ -631,6 +642,26 @@ impl Unswdst1Policy {
         None
     }
 
+    /// The point the stage-1 driving point faces the flock from ([`Stage1Aim`]): the goal, or
+    /// the first sub-goal of the exact flock path at the wanted flock radius (as a stalled
+    /// stage 2 would plan it), `r_a·√N + lookahead_extra` along it.
+    fn stage1_aim(&self, w: &WorldView<'_>) -> Vec2 {
+        let goal = w.goal.region.center;
+        if self.config.stage1_aim == Stage1Aim::Goal {
+            return goal;
+        }
+        let (wanted, r) = self.stage2_flock_radii(w);
+        let Some(exact) = exact_flock_path(w.gcm, goal, w.obstacles, wanted, r) else {
+            return goal;
+        };
+        let r_a = w.params.sheep_sheep_range;
+        let lookahead = r_a * (w.sheep.len() as f64).sqrt() + self.config.lookahead_extra;
+        if exact.length <= lookahead {
+            return goal;
+        }
+        exact.point_at_arc(lookahead).unwrap_or(goal)
+    }
+
     /// A stage-1 plan from the dog's position, or `None` (fallback).
     fn make_stage1(
         &mut self,
@@ -652,9 +683,9 @@ impl Unswdst1Policy {
             rotation_step_deg: self.config.rotation_step_deg,
             max_rotation_deg: self.config.max_rotation_deg,
         };
-        let goal = w.goal.region.center;
+        let aim = self.stage1_aim(w);
         let Some(pd) =
-            place_driving_point(&rule, w.sheep, goal, &inflated, self.bounds, dog - w.gcm)
+            place_driving_point(&rule, w.sheep, aim, &inflated, self.bounds, dog - w.gcm)
         else {
             self.stats.no_driving_point += 1;
             return None;
@@ -909,11 +940,23 @@ impl Unswdst1Policy {
             // that move round the obstacles).
             let clearance = nav.clearance_for(w.params);
             let flock = Circle::new(w.gcm, radius);
-            for c in [clearance, 0.0] {
+            let plain_only = w.step < self.around_plain_until;
+            let levels: &[f64] = if plain_only {
+                &[0.0]
+            } else {
+                &[clearance, 0.0]
+            };
+            for (level, &c) in levels.iter().enumerate() {
                 let mut circles = inflate(w.obstacles, c);
                 circles.push(flock);
                 match route_step(dog, target, &circles, 0.0, w.params.dog_step) {
-                    RouteStep::Around { next, .. } => return DogCommand::go(next, mode),
+                    RouteStep::Around { next, .. } => {
+                        if level == 1 {
+                            // The grown obstacles closed every way: keep to the plain ones.
+                            self.around_plain_until = w.step + AROUND_PLAIN_STEPS;
+                        }
+                        return DogCommand::go(next, mode);
+                    }
                     RouteStep::Direct => return DogCommand::go(target, mode),
                     RouteStep::Blocked => {}
                 }
