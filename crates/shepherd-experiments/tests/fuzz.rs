@@ -277,6 +277,7 @@ const PLANNER_ENTRIES: &[(&str, &[&str])] = &[
     ("stage2_go_around", &["false", "\"no\""]),
     ("stage2_shrink_replan", &["1.0", "-0.1", "0.5", "0.99"]),
     ("stage2_collect_factor", &["0.5", "1e7", "2", "1"]),
+    ("stage1_exact_fallback", &["0.5", "1e7", "1.2", "nan"]),
     ("populaton", &["30"]),
     ("kind", &["\"de\""]),
 ];

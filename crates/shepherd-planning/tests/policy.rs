@@ -958,3 +958,74 @@ fn one_sample_per_step_pace_walks_the_stage1_path_in_p_minus_1_steps() {
     );
     assert!(paced_run.success && walked_run.success);
 }
+
+#[test]
+fn stage1_follows_the_exact_path_where_the_de_is_far_from_it() {
+    // DE seed 10 (from the policy's stream) ends its stage-1 plan 1.42 × the exact optimum on
+    // this scene; seed 3 within 1.002 × it (measured).
+    let w = World::new(gathered(Vec2::new(80.0, 80.0)), Vec2::ZERO, few_obstacles());
+    let decide = |config: Unswdst1Config, seed: u64| {
+        let mut p = Unswdst1Policy::new(config, FIELD).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let cmd = p.decide(&w.view(), 0, &mut rng);
+        assert_eq!(cmd.mode, DogMode::FollowingPath);
+        (
+            p.last_stage1_plan().unwrap().clone(),
+            p.stats().stage1_exact_paths,
+            cmd,
+        )
+    };
+    let (plan, exact_paths, cmd) = decide(Unswdst1Config::default(), 10);
+    let exact = plan.exact().unwrap();
+    assert!(
+        plan.length() > 1.2 * exact.length,
+        "{}",
+        plan.length() / exact.length
+    );
+    assert!(plan.followed_exact);
+    assert_eq!(exact_paths, 1);
+    // The exact path resampled to the plan's P = 100 samples at equal arc length: the dog
+    // heads for one of them, none of which is on the DE's path.
+    let step = exact.length / 99.0;
+    let resampled: Vec<Vec2> = (0..100)
+        .map(|i| exact.point_at_arc(step * i as f64).unwrap())
+        .collect();
+    assert!(resampled[0].distance(w.dogs[0]) < 1e-9);
+    assert!(resampled[99].distance(plan.target) < 1e-9);
+    let target = cmd.target.unwrap();
+    assert!(
+        resampled.iter().any(|q| q.distance(target) < 1e-9),
+        "{target}"
+    );
+    assert!(plan.samples().iter().all(|q| q.distance(target) > 0.5));
+    // Off (Rust `None`): the DE's path, as the paper.
+    let off = Unswdst1Config {
+        stage1_exact_fallback: None,
+        ..Unswdst1Config::default()
+    };
+    let (plan, exact_paths, cmd) = decide(off, 10);
+    assert!(!plan.followed_exact);
+    assert_eq!(exact_paths, 0);
+    assert!(plan
+        .samples()
+        .iter()
+        .any(|q| q.distance(cmd.target.unwrap()) < 1e-9));
+    // Within the factor: the DE's path.
+    let (plan, exact_paths, _) = decide(Unswdst1Config::default(), 3);
+    assert!(plan.length() < 1.01 * plan.exact().unwrap().length);
+    assert!(!plan.followed_exact);
+    assert_eq!(exact_paths, 0);
+    // The factor's range.
+    for bad in [0.5, 2e6, f64::NAN] {
+        let config = Unswdst1Config {
+            stage1_exact_fallback: Some(bad),
+            ..Unswdst1Config::default()
+        };
+        assert_eq!(
+            Unswdst1Policy::new(config, FIELD)
+                .err()
+                .and_then(|e| e.field()),
+            Some("stage1_exact_fallback")
+        );
+    }
+}

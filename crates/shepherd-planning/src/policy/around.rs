@@ -1,6 +1,19 @@
 //! Stage 2: the dog walks round the flock, not through it, to a target on the far side.
 
+use crate::navigate::{route_step, RouteStep};
 use shepherd_geom::math::Vec2;
+use shepherd_geom::Circle;
+
+/// Whether `target` is more than 90° round the flock from `dog`, seen from `gcm` (the test of
+/// [`around_flock`]); `false` for a dog or target on the GCM.
+pub(crate) fn beyond_flock(dog: Vec2, target: Vec2, gcm: Vec2) -> bool {
+    let from = dog - gcm;
+    let to = target - gcm;
+    if from.length_squared() == 0.0 || to.length_squared() == 0.0 {
+        return false;
+    }
+    from.perp_dot(to).atan2(from.dot(to)).abs() > std::f64::consts::FRAC_PI_2
+}
 
 /// Where the dog heads this step for `target` (its driving or collecting point) without
 /// walking through the flock: `target` itself when the dog's bearing from the GCM is within
@@ -15,17 +28,6 @@ use shepherd_geom::math::Vec2;
 /// runs of Table 2 were of that kind (crate README, "Going round"). Repulsion from the dog is
 /// a unit vector within `r_s` whatever the distance, so a close circle (the herd radius plus a
 /// margin) disturbs the flock no more than a wide one, and is shorter.
-/// Whether `target` is more than 90° round the flock from `dog`, seen from `gcm` (the test of
-/// [`around_flock`]); `false` for a dog or target on the GCM.
-pub(crate) fn beyond_flock(dog: Vec2, target: Vec2, gcm: Vec2) -> bool {
-    let from = dog - gcm;
-    let to = target - gcm;
-    if from.length_squared() == 0.0 || to.length_squared() == 0.0 {
-        return false;
-    }
-    from.perp_dot(to).atan2(from.dot(to)).abs() > std::f64::consts::FRAC_PI_2
-}
-
 pub(crate) fn around_flock(dog: Vec2, target: Vec2, gcm: Vec2, radius: f64, turn: f64) -> Vec2 {
     if !(radius > 0.0 && beyond_flock(dog, target, gcm)) {
         return target;
@@ -39,10 +41,121 @@ pub(crate) fn around_flock(dog: Vec2, target: Vec2, gcm: Vec2, radius: f64, turn
     gcm + Vec2::new(a.cos(), a.sin()) * radius
 }
 
+/// One step of a routed walk round the flock to `target`: `dog_step` along the shortest way
+/// round the flock's circle `flock` and the obstacles grown by `clearance`, or, where those
+/// close every way, round the flock and the plain obstacles; with `plain_only`, the plain
+/// ones at once. `Some((point, plain))`: where to head (`target` itself when nothing is in
+/// the way) and whether the plain obstacles' route gave it while the grown ones were tried
+/// first and closed every way; `None` when both close every way.
+///
+/// The caller keeps to the plain obstacles for a while once they were needed
+/// (`AROUND_PLAIN_STEPS` in the policy): a step along the plain route (the short way round)
+/// can take the dog where the grown obstacles leave a way open the other way round, and a
+/// step along that brings it back.
+pub(crate) fn around_route(
+    dog: Vec2,
+    target: Vec2,
+    (obstacles, clearance): (&[Circle], f64),
+    flock: Circle,
+    dog_step: f64,
+    plain_only: bool,
+) -> Option<(Vec2, bool)> {
+    let levels: &[f64] = if plain_only {
+        &[0.0]
+    } else {
+        &[clearance, 0.0]
+    };
+    for (level, &c) in levels.iter().enumerate() {
+        let mut circles = super::inflate(obstacles, c);
+        circles.push(flock);
+        match route_step(dog, target, &circles, 0.0, dog_step) {
+            RouteStep::Around { next, .. } => return Some((next, level == 1)),
+            RouteStep::Direct => return Some((target, false)),
+            RouteStep::Blocked => {}
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    /// Twelve circles of radius 6 round the origin, 4 apart edge to edge (centres at
+    /// 15° + k·30°, so the gaps face 0°, 30°, …), less those at the given indices. Grown by
+    /// more than 2 every gap closes.
+    fn ring(missing: &[usize]) -> Vec<Circle> {
+        let rho = 8.0 / 15f64.to_radians().sin();
+        (0..12)
+            .filter(|k| !missing.contains(k))
+            .map(|k| {
+                let a = (15.0 + 30.0 * k as f64).to_radians();
+                Circle::new(Vec2::new(a.cos(), a.sin()) * rho, 6.0)
+            })
+            .collect()
+    }
+
+    /// A flock's circle out of the way of the ring.
+    const FAR_FLOCK: Circle = Circle {
+        center: Vec2::new(500.0, 500.0),
+        radius: 1.0,
+    };
+
+    #[test]
+    fn around_route_takes_the_plain_obstacles_only_where_the_grown_close_every_way() {
+        // Outside the ring, behind the circle at 15°: no straight way.
+        let target = Vec2::new(15f64.to_radians().cos(), 15f64.to_radians().sin()) * 60.0;
+        let closed = ring(&[]);
+        let (next, plain) =
+            around_route(Vec2::ZERO, target, (&closed, 5.75), FAR_FLOCK, 1.5, false).unwrap();
+        assert!(plain);
+        assert!((next.length() - 1.5).abs() < 1e-9, "{next}");
+        assert!(
+            next.x > 0.0,
+            "through a gap next to the target's side: {next}"
+        );
+        // One circle gone at 195° (west): the grown obstacles leave that way open, the long
+        // way round, taken unless the plain ones are kept to.
+        let open = ring(&[6]);
+        let (grown, plain) =
+            around_route(Vec2::ZERO, target, (&open, 5.75), FAR_FLOCK, 1.5, false).unwrap();
+        assert!(!plain);
+        assert!(grown.x < 0.0, "west, through the hole: {grown}");
+        let (kept, plain) =
+            around_route(Vec2::ZERO, target, (&open, 5.75), FAR_FLOCK, 1.5, true).unwrap();
+        assert!(!plain, "already keeping to the plain obstacles");
+        assert!(
+            kept.x > 0.0 && kept.distance(next) < 1e-9,
+            "{kept} vs {next}"
+        );
+        // Nothing in the way: the target itself, at either level.
+        let clear = Vec2::new(10.0, 0.0);
+        for plain_only in [false, true] {
+            let got = around_route(
+                Vec2::ZERO,
+                clear,
+                (&closed, 5.75),
+                FAR_FLOCK,
+                1.5,
+                plain_only,
+            );
+            assert_eq!(got, Some((clear, false)));
+        }
+        // Closed at both levels (the circles overlap): none.
+        let sealed: Vec<Circle> = closed.iter().map(|c| Circle::new(c.center, 9.0)).collect();
+        assert_eq!(
+            around_route(Vec2::ZERO, target, (&sealed, 5.75), FAR_FLOCK, 1.5, false),
+            None
+        );
+        // The flock's circle counts at both levels: one round the target's side of the way.
+        let flock = Circle::new(Vec2::new(5.0, 0.0), 3.0);
+        let (step, _) = around_route(Vec2::ZERO, clear, (&closed, 5.75), flock, 1.5, true).unwrap();
+        assert!(
+            step.y.abs() > 0.1 && (step.length() - 1.5).abs() < 1e-9,
+            "{step}"
+        );
+    }
 
     const GCM: Vec2 = Vec2::new(50.0, 50.0);
 

@@ -201,6 +201,14 @@ pub struct Unswdst1Config {
     /// `[1, 1e6]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stage2_exact_fallback: Option<f64>,
+    /// Stage 1: follow the exact shortest path for the dog (round the sheep's safety circles
+    /// and the obstacles as the DE saw them, resampled to the plan's `P` samples at equal arc
+    /// length) instead of the DE's when the DE's is infeasible or longer than this many times
+    /// it (1.2); only with at most 128 sheep and obstacles together (the exact path's cost
+    /// grows as their cube). `None` (in Rust; a scenario writes a large factor such as `1e6` for the same
+    /// effect on feasible plans): the DE's path, as the paper. Range `[1, 1e6]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stage1_exact_fallback: Option<f64>,
     /// How every move goes through the field (the `[planner.navigation]` table): routed round
     /// the obstacles, with a stall detector that triggers a replan and an escape from the stop
     /// rule (default: [`NavigationConfig::robust`]; [`NavigationConfig::published`] turns
@@ -248,6 +256,7 @@ impl Default for Unswdst1Config {
             stage2_shrink_replan: 0.75,
             stage2_collect_factor: 1.0,
             stage2_exact_fallback: Some(1.2),
+            stage1_exact_fallback: Some(1.2),
             navigation: NavigationConfig::robust(),
         }
     }
@@ -469,6 +478,11 @@ impl Unswdst1Config {
         if let Some(f) = self.stage2_exact_fallback {
             if !(1.0..=max).contains(&f) {
                 return Err(invalid("stage2_exact_fallback", "must be in [1, 1e6]"));
+            }
+        }
+        if let Some(f) = self.stage1_exact_fallback {
+            if !(1.0..=max).contains(&f) {
+                return Err(invalid("stage1_exact_fallback", "must be in [1, 1e6]"));
             }
         }
         if !(1.0..=max).contains(&self.stage2_collect_factor) {

@@ -11,7 +11,7 @@ pub use driving::{place_driving_point, DrivingPointRule};
 
 use crate::bounds::FieldBounds;
 use crate::error::{PolicyError, PolicyErrorKind};
-use crate::navigate::{route_step, routed_collecting_point, NavigationStats, Navigator, RouteStep};
+use crate::navigate::{routed_collecting_point, NavigationStats, Navigator};
 use crate::planner::{PlanReport, PlannerConfig, Stage1Scene, Stage2Scene};
 use rand::RngExt;
 use shepherd_de::{feasibility_cmp, Evaluation};
@@ -54,8 +54,9 @@ pub struct PolicyPlan {
     pub seed: u64,
     /// The DE's result: way-points, sampled path, length, violation.
     pub report: PlanReport,
-    /// Stage 2: the policy follows the exact shortest path instead of the DE's, which was
-    /// infeasible or longer than [`Unswdst1Config::stage2_exact_fallback`] times it.
+    /// The policy follows the exact shortest path instead of the DE's, which was infeasible
+    /// or longer than [`Unswdst1Config::stage2_exact_fallback`] (stage 2) or
+    /// [`Unswdst1Config::stage1_exact_fallback`] (stage 1) times it.
     pub followed_exact: bool,
 }
 
@@ -127,6 +128,9 @@ pub struct Unswdst1Stats {
     /// Stage-2 plans where the policy followed the exact shortest path instead of the DE's
     /// ([`Unswdst1Config::stage2_exact_fallback`]).
     pub stage2_exact_paths: u64,
+    /// Stage-1 plans where the policy followed the exact shortest path instead of the DE's
+    /// ([`Unswdst1Config::stage1_exact_fallback`]).
+    pub stage1_exact_paths: u64,
     /// Stage-1 replans because some sheep came within the safety radius of the path's end.
     pub replan_end_invalid: u64,
     /// Stage-1 replans because some sheep came within `safety_radius − path_slack` of the
@@ -379,6 +383,13 @@ pub struct Unswdst1Policy {
 /// and a step along that brought it back (measured: 06-dense N = 80 under Strömbom's
 /// parameters, the dog within 3 of one point for 1 400 steps, the flock never driven).
 const AROUND_PLAIN_STEPS: u64 = 20;
+
+/// The most circles (sheep plus obstacles) for which stage 1 computes the exact path of its
+/// fallback ([`Unswdst1Config::stage1_exact_fallback`]); beyond it the DE's path is followed.
+/// The tangent graph is O(n³) and stage 1 may replan every 5 steps: 128 random circles took
+/// 8.6 ms (93, Table 2's N = 80 with 13 obstacles, 4.7 ms), while a fuzzed scene with about
+/// 220 made 50 steps take 3 s.
+const STAGE1_EXACT_MAX_CIRCLES: usize = 128;
 
 /// The box `b` grown to contain `p`.
 fn including(b: FieldBounds, p: Vec2) -> FieldBounds {
@@ -730,9 +741,7 @@ impl Unswdst1Policy {
                 }
             }
             let (seed, report) = best?;
-            let feasible = report.is_feasible();
-            let samples = report.samples.clone();
-            self.last_stage1 = Some(PolicyPlan {
+            let mut plan = PolicyPlan {
                 followed_exact: false,
                 stage: PlanStage::Stage1,
                 step: w.step,
@@ -743,7 +752,13 @@ impl Unswdst1Policy {
                 sheep: w.sheep.to_vec(),
                 seed,
                 report,
-            });
+            };
+            let samples = self.stage1_samples(&mut plan);
+            if !plan.is_feasible() {
+                self.stats.stage1_infeasible += 1;
+            }
+            let feasible = plan.followed_exact || plan.is_feasible();
+            self.last_stage1 = Some(plan);
             if feasible {
                 let mut path = Tracked::new(samples);
                 let length = path.cum[path.cum.len() - 1];
@@ -764,9 +779,40 @@ impl Unswdst1Policy {
                 }
                 return Some(path);
             }
-            self.stats.stage1_infeasible += 1;
         }
         None
+    }
+
+    /// The samples stage 1 follows for `plan`: the DE's, or the exact path's resampled to as
+    /// many samples ([`Unswdst1Config::stage1_exact_fallback`]; marks the plan
+    /// `followed_exact`).
+    fn stage1_samples(&mut self, plan: &mut PolicyPlan) -> Vec<Vec2> {
+        let de = &plan.report;
+        let Some(ratio) = self.config.stage1_exact_fallback else {
+            return de.samples.clone();
+        };
+        if plan.sheep.len() + plan.obstacles.len() > STAGE1_EXACT_MAX_CIRCLES {
+            return de.samples.clone();
+        }
+        let Ok(exact) = plan.exact() else {
+            return de.samples.clone();
+        };
+        if de.is_feasible() && de.length <= ratio * exact.length {
+            return de.samples.clone();
+        }
+        let p = de.samples.len().max(2);
+        let step = exact.length / (p - 1) as f64;
+        let samples: Option<Vec<Vec2>> = (0..p)
+            .map(|i| exact.point_at_arc(step * i as f64))
+            .collect();
+        match samples {
+            Some(samples) => {
+                plan.followed_exact = true;
+                self.stats.stage1_exact_paths += 1;
+                samples
+            }
+            None => de.samples.clone(),
+        }
     }
 
     fn stage2_trigger(
@@ -941,25 +987,15 @@ impl Unswdst1Policy {
             let clearance = nav.clearance_for(w.params);
             let flock = Circle::new(w.gcm, radius);
             let plain_only = w.step < self.around_plain_until;
-            let levels: &[f64] = if plain_only {
-                &[0.0]
-            } else {
-                &[clearance, 0.0]
-            };
-            for (level, &c) in levels.iter().enumerate() {
-                let mut circles = inflate(w.obstacles, c);
-                circles.push(flock);
-                match route_step(dog, target, &circles, 0.0, w.params.dog_step) {
-                    RouteStep::Around { next, .. } => {
-                        if level == 1 {
-                            // The grown obstacles closed every way: keep to the plain ones.
-                            self.around_plain_until = w.step + AROUND_PLAIN_STEPS;
-                        }
-                        return DogCommand::go(next, mode);
-                    }
-                    RouteStep::Direct => return DogCommand::go(target, mode),
-                    RouteStep::Blocked => {}
+            let grown = (w.obstacles, clearance);
+            if let Some((next, plain)) =
+                around::around_route(dog, target, grown, flock, w.params.dog_step, plain_only)
+            {
+                if plain {
+                    // The grown obstacles closed every way: keep to the plain ones.
+                    self.around_plain_until = w.step + AROUND_PLAIN_STEPS;
                 }
+                return DogCommand::go(next, mode);
             }
             return DogCommand::go(target, mode);
         }
