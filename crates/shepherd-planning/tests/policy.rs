@@ -851,6 +851,37 @@ fn stage1_aim_puts_the_dog_behind_the_flock_for_its_way_to_the_goal() {
 }
 
 #[test]
+fn stage1_aim_is_the_point_r_a_sqrt_n_plus_the_extra_along_the_way() {
+    // An obstacle just off the flock's straight line to the goal: its way bends round the
+    // obstacle within the first few units, so the aim's direction depends on how far along
+    // the way it is taken: r_a·√N + lookahead_extra = 2·3 + 5 = 11 for N = 9.
+    let rock = vec![Circle::new(Vec2::new(68.0, 69.4), 6.0)];
+    let w = World::new(
+        gathered(Vec2::new(80.0, 80.0)),
+        Vec2::new(190.0, 10.0),
+        rock,
+    );
+    let view = w.view();
+    let g = view.gcm;
+    let mut p = policy();
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    p.decide(&view, 0, &mut rng);
+    let aimed = p.last_stage1_plan().unwrap().target;
+    // The wanted flock radius: the spread 3·√2 plus the obstacle range 5; the GCM is clear.
+    let wanted = 3.0 * 2f64.sqrt() + 5.0;
+    assert!(g.distance(w.obstacles[0].center) > 6.0 + wanted);
+    let way = exact_shortest_path(g, Vec2::ZERO, &w.obstacles, wanted).unwrap();
+    let direction = |p: Vec2| (g - p).normalize();
+    let at = |s: f64| way.point_at_arc(s).unwrap();
+    let along = (aimed - g).normalize();
+    assert!(along.distance(direction(at(11.0))) < 1e-6, "{aimed}");
+    // Other distances along the way give other directions (the test can tell them apart).
+    for s in [3.0, 8.0, 14.0, 30.0] {
+        assert!(along.distance(direction(at(s))) > 1e-3, "{s}");
+    }
+}
+
+#[test]
 fn stage1_after_collecting_waits_for_a_gathered_flock() {
     let config = Unswdst1Config {
         stage1_after_collecting: true,
@@ -1015,6 +1046,29 @@ fn stage1_follows_the_exact_path_where_the_de_is_far_from_it() {
     assert!(plan.length() < 1.01 * plan.exact().unwrap().length);
     assert!(!plan.followed_exact);
     assert_eq!(exact_paths, 0);
+    // A factor just above the DE's own ratio there (1.0011): the exact path.
+    let tight = Unswdst1Config {
+        stage1_exact_fallback: Some(1.0005),
+        ..Unswdst1Config::default()
+    };
+    let (plan, exact_paths, _) = decide(tight, 3);
+    assert!(plan.followed_exact);
+    assert_eq!(exact_paths, 1);
+    // At most 128 circles (9 sheep and the obstacles): far-off specks, which change neither
+    // the DE's run nor the exact path, bring the count to 128 (followed) and 129 (not).
+    for (specks, followed) in [(115, true), (116, false)] {
+        let mut w = World::new(gathered(Vec2::new(80.0, 80.0)), Vec2::ZERO, few_obstacles());
+        w.obstacles.extend(
+            (0..specks).map(|k| Circle::new(Vec2::new(2000.0 + 3.0 * k as f64, -2000.0), 0.5)),
+        );
+        let mut p = policy();
+        let mut rng = ChaCha8Rng::seed_from_u64(10);
+        p.decide(&w.view(), 0, &mut rng);
+        let plan = p.last_stage1_plan().unwrap();
+        assert_eq!(w.sheep.len() + w.obstacles.len(), 13 + specks);
+        assert!(plan.length() > 1.2 * plan.exact().unwrap().length);
+        assert_eq!(plan.followed_exact, followed, "{specks} specks");
+    }
     // The factor's range.
     for bad in [0.5, 2e6, f64::NAN] {
         let config = Unswdst1Config {

@@ -85,13 +85,14 @@ pub struct ExactPath {
 
 impl ExactPath {
     /// The point at arc length `s` from the start (the start for `s ≤ 0`, the target for
-    /// `s ≥ length`); `None` for a path with no pieces (start = target).
+    /// `s ≥ length`; pieces of zero length are passed over); `None` for a path with no pieces
+    /// (start = target).
     pub fn point_at_arc(&self, s: f64) -> Option<Vec2> {
         let mut left = s.max(0.0);
         for piece in &self.pieces {
             let l = piece.length();
-            if left <= l {
-                return Some(piece.point_at(if l > 0.0 { left / l } else { 0.0 }));
+            if left <= l && l > 0.0 {
+                return Some(piece.point_at(left / l));
             }
             left -= l;
         }
@@ -175,5 +176,19 @@ mod tests {
             pieces: vec![],
         };
         assert_eq!(empty.point_at_arc(1.0), None);
+        // A piece of zero length is passed over: the point is on the next one.
+        let p0 = Vec2::new(1.0, 1.0);
+        let stub = ExactPath {
+            length: 2.0,
+            pieces: vec![
+                PathPiece::Segment { from: p0, to: p0 },
+                PathPiece::Segment {
+                    from: p0,
+                    to: Vec2::new(3.0, 1.0),
+                },
+            ],
+        };
+        assert_eq!(stub.point_at_arc(0.0), Some(p0));
+        assert_eq!(stub.point_at_arc(0.5), Some(Vec2::new(1.5, 1.0)));
     }
 }

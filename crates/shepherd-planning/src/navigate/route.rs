@@ -1,7 +1,7 @@
 //! One move through the field: head straight for the target if nothing is in the way, else
 //! along the shortest path round the obstacles grown by a clearance.
 
-use crate::exact::{exact_shortest_path, ExactPath, PathPiece, MAX_EXACT_CIRCLES};
+use crate::exact::{exact_shortest_path, MAX_EXACT_CIRCLES};
 use shepherd_flock::{resolve_position, Field};
 use shepherd_geom::math::Vec2;
 use shepherd_geom::Circle;
@@ -94,19 +94,6 @@ fn grown_iter(
     })
 }
 
-/// The point at arc length `s` along `path` (its end if `s` is past it).
-fn point_along(path: &ExactPath, s: f64) -> Vec2 {
-    let mut left = s;
-    for piece in &path.pieces {
-        let len = piece.length();
-        if left <= len && len > 0.0 {
-            return piece.point_at(left / len);
-        }
-        left -= len;
-    }
-    path.pieces.last().map_or(Vec2::ZERO, PathPiece::end)
-}
-
 /// How the dog at `from` moves toward `to` this step without walking into the obstacles'
 /// repulsion range, heading `lookahead` along its route.
 ///
@@ -162,7 +149,7 @@ pub fn route_step(
     for (kept, circles) in tries {
         if let Ok(path) = exact_shortest_path(from, to, &circles, 0.0) {
             return RouteStep::Around {
-                next: point_along(&path, lookahead.max(0.0)),
+                next: path.point_at_arc(lookahead.max(0.0)).unwrap_or(Vec2::ZERO),
                 length: path.length,
                 clearance: kept,
             };
