@@ -565,6 +565,59 @@ fn stage2_goes_round_a_flock_it_is_in_front_of() {
     );
 }
 
+/// Twelve circles of radius 1.5 round `c`, 2 apart edge to edge (centres 9.66 from `c`, at
+/// 15° + k·30°), less those at the given indices: grown by the navigation's clearance (5.75)
+/// they close every way out, plain they leave 2-wide gaps.
+fn fence(c: Vec2, missing: &[usize]) -> Vec<Circle> {
+    let rho = 2.5 / 15f64.to_radians().sin();
+    (0..12)
+        .filter(|k| !missing.contains(k))
+        .map(|k| {
+            let a = (15.0 + 30.0 * k as f64).to_radians();
+            Circle::new(c + Vec2::new(a.cos(), a.sin()) * rho, 1.5)
+        })
+        .collect()
+}
+
+#[test]
+fn stage2_go_round_keeps_to_the_plain_obstacles_for_20_steps() {
+    let (mut p, mut w, mut rng) = in_stage2();
+    // The dog between the flock and the goal (its driving point on the far side), fenced in.
+    let g = gcm(&w.sheep);
+    let dog = g - Vec2::new(20.0, 15.0);
+    w.dogs[0] = dog;
+    let base = w.obstacles.clone();
+    let heading = |p: &mut Unswdst1Policy, w: &World, rng: &mut ChaCha8Rng| {
+        let cmd = p.decide(&w.view(), 0, rng);
+        assert_eq!(cmd.mode, DogMode::DrivingPath);
+        let t = cmd.target.unwrap();
+        assert!((t.distance(dog) - 1.5).abs() < 1e-6, "{t}");
+        (t - dog).normalize()
+    };
+    // Step 2: every way out closed by the grown obstacles, so through a plain gap.
+    w.obstacles = [base.clone(), fence(dog, &[])].concat();
+    w.step = 2;
+    let plain = heading(&mut p, &w, &mut rng);
+    assert!(
+        plain.dot((g - dog).normalize()) > 0.0,
+        "toward the flock's side: {plain}"
+    );
+    // Three fence posts on the far side (at 195°, 225° and 255°) gone: the grown obstacles
+    // now leave a way out there (13.7 wide plain, 2.2 grown), the long way round. For 20
+    // steps the dog keeps to the plain route.
+    w.obstacles = [base.clone(), fence(dog, &[6, 7, 8])].concat();
+    for step in [3, 12, 21] {
+        w.step = step;
+        let kept = heading(&mut p, &w, &mut rng);
+        assert!(kept.dot(plain) > 0.9, "step {step}: {kept} vs {plain}");
+    }
+    // From step 2 + 20 the grown obstacles are tried first again: out through the hole.
+    w.step = 22;
+    let grown = heading(&mut p, &w, &mut rng);
+    let hole = Vec2::from_angle(225f64.to_radians());
+    assert!(grown.dot(hole) > 0.5, "{grown}");
+}
+
 #[test]
 fn stage2_replans_when_the_flock_draws_together() {
     let (mut p, mut w, mut rng) = in_stage2();
