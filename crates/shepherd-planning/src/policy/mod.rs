@@ -665,12 +665,17 @@ impl Unswdst1Policy {
         let Some(exact) = exact_flock_path(w.gcm, goal, w.obstacles, wanted, r) else {
             return goal;
         };
-        let r_a = w.params.sheep_sheep_range;
-        let lookahead = r_a * (w.sheep.len() as f64).sqrt() + self.config.lookahead_extra;
+        let lookahead = self.sub_goal_distance(w);
         if exact.length <= lookahead {
             return goal;
         }
         exact.point_at_arc(lookahead).unwrap_or(goal)
+    }
+
+    /// How far along the flock's path its sub-goal lies ahead of the GCM: the driving distance
+    /// `r_a·√N` plus [`Unswdst1Config::lookahead_extra`].
+    fn sub_goal_distance(&self, w: &WorldView<'_>) -> f64 {
+        w.params.sheep_sheep_range * (w.sheep.len() as f64).sqrt() + self.config.lookahead_extra
     }
 
     /// A stage-1 plan from the dog's position, or `None` (fallback).
@@ -787,32 +792,34 @@ impl Unswdst1Policy {
     /// many samples ([`Unswdst1Config::stage1_exact_fallback`]; marks the plan
     /// `followed_exact`).
     fn stage1_samples(&mut self, plan: &mut PolicyPlan) -> Vec<Vec2> {
-        let de = &plan.report;
-        let Some(ratio) = self.config.stage1_exact_fallback else {
-            return de.samples.clone();
-        };
-        if plan.sheep.len() + plan.obstacles.len() > STAGE1_EXACT_MAX_CIRCLES {
-            return de.samples.clone();
-        }
-        let Ok(exact) = plan.exact() else {
-            return de.samples.clone();
-        };
-        if de.is_feasible() && de.length <= ratio * exact.length {
-            return de.samples.clone();
-        }
-        let p = de.samples.len().max(2);
-        let step = exact.length / (p - 1) as f64;
-        let samples: Option<Vec<Vec2>> = (0..p)
-            .map(|i| exact.point_at_arc(step * i as f64))
-            .collect();
-        match samples {
+        match self.exact_stage1_samples(plan) {
             Some(samples) => {
                 plan.followed_exact = true;
                 self.stats.stage1_exact_paths += 1;
                 samples
             }
-            None => de.samples.clone(),
+            None => plan.report.samples.clone(),
         }
+    }
+
+    /// The exact stage-1 path resampled to the plan's `P` samples at equal arc length, where
+    /// the fallback applies to `plan` (at most [`STAGE1_EXACT_MAX_CIRCLES`] circles, a DE
+    /// path infeasible or longer than the factor times the exact one).
+    fn exact_stage1_samples(&self, plan: &PolicyPlan) -> Option<Vec<Vec2>> {
+        let ratio = self.config.stage1_exact_fallback?;
+        if plan.sheep.len() + plan.obstacles.len() > STAGE1_EXACT_MAX_CIRCLES {
+            return None;
+        }
+        let exact = plan.exact().ok()?;
+        let de = &plan.report;
+        if de.is_feasible() && de.length <= ratio * exact.length {
+            return None;
+        }
+        let p = de.samples.len().max(2);
+        let step = exact.length / (p - 1) as f64;
+        (0..p)
+            .map(|i| exact.point_at_arc(step * i as f64))
+            .collect()
     }
 
     fn stage2_trigger(
@@ -942,7 +949,7 @@ impl Unswdst1Policy {
         let i = p.advance(w.gcm);
         let n = w.sheep.len();
         let r_a = w.params.sheep_sheep_range;
-        let lookahead = r_a * (n as f64).sqrt() + self.config.lookahead_extra;
+        let lookahead = self.sub_goal_distance(w);
         let goal = w.goal.region.center;
         let sub_goal = p.point_at_arc(p.cum[i] + lookahead).unwrap_or_else(|| {
             self.stats.final_approach_at.get_or_insert(w.step);
