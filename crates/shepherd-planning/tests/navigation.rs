@@ -86,6 +86,53 @@ fn the_published_dog_wedges_in_a_narrow_gap_and_the_routed_dog_goes_round() {
     }
 }
 
+/// Circles of radius 5 on a ring of radius 30 round the origin, at most 2 apart edge to edge
+/// but for two openings: `north` wide facing +y and `south` wide facing −y.
+fn ring_with_openings(north: f64, south: f64) -> Vec<Circle> {
+    let (rho, r) = (30.0, 5.0);
+    let angle = |gap: f64| 2.0 * ((2.0 * r + gap) / (2.0 * rho)).asin();
+    let half_n = angle(north) / 2.0;
+    let half_s = angle(south) / 2.0;
+    // Each side, from the north opening to the south one.
+    let span = std::f64::consts::PI - half_n - half_s;
+    let n = (span / angle(2.0)).ceil() as usize + 1;
+    let spacing = span / (n - 1) as f64;
+    let mut out = Vec::new();
+    for side in [1.0, -1.0] {
+        for k in 0..n {
+            let a = std::f64::consts::FRAC_PI_2 - side * (half_n + k as f64 * spacing);
+            out.push(Circle::new(Vec2::new(a.cos(), a.sin()) * rho, r));
+        }
+    }
+    out
+}
+
+#[test]
+fn where_the_grown_obstacles_close_every_way_the_dog_takes_a_gap_it_can_pass() {
+    // The target inside a ring: the opening facing the dog is 8 wide (the dog, pushed with
+    // weight 2 by both obstacles within 5 of it, cannot pass: the plain obstacles' shortest
+    // way), the one on the far side 10.6 (passable, closed at the clearance 5.75).
+    let target = Vec2::ZERO;
+    for seed in 0..3 {
+        let mut s = sim(
+            vec![Vec2::new(500.0, 500.0)],
+            Vec2::new(0.0, 60.0),
+            ring_with_openings(8.0, 10.6),
+            seed,
+        );
+        let mut policy = Navigated::new(Go(target), NavigationConfig::robust());
+        let reached = (0..400).find(|_| {
+            s.step(&mut policy);
+            s.dogs()[0].distance(target) < 2.0
+        });
+        // Round the ring (≈ 60 + π·35 ≈ 170) at 1.5 per step: ≈ 115 steps.
+        let steps = reached.unwrap_or_else(|| panic!("seed {seed}: the dog never arrived"));
+        assert!(steps < 150, "seed {seed}: {steps} steps");
+        let stall = policy.navigator(0).unwrap().stats().longest_stall;
+        assert!(stall < 5, "seed {seed}: longest stall {stall}");
+    }
+}
+
 /// A sheep in the notch between two obstacles 1 apart, the dog above it and its target below
 /// it: the dog pushes the sheep into the notch, the obstacles push it back up at the dog, and
 /// the stop rule holds the dog. Returns the longest run of steps the stop rule held the dog,

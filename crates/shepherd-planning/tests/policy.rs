@@ -565,6 +565,26 @@ fn stage2_goes_round_a_flock_it_is_in_front_of() {
     );
 }
 
+#[test]
+fn stage2_from_inside_the_flocks_circle_walks_out_round_it_not_through_the_flock() {
+    // With routing (the default), the dog 8 from the GCM (inside the circle of radius
+    // spread + 3·r_a = 10.24), between the flock and the goal: its driving point is on the
+    // far side. It heads for the circle, 2·δ_s/radius round from its bearing, as without
+    // routing, instead of straight for the driving point through the flock.
+    let (mut p, mut w, mut rng) = in_stage2();
+    let g = gcm(&w.sheep);
+    w.dogs[0] = g - Vec2::new(6.4, 4.8);
+    w.step = 2;
+    let cmd = p.decide(&w.view(), 0, &mut rng);
+    assert_eq!(cmd.mode, DogMode::DrivingPath);
+    let radius = shepherd_flock::flock_spread(&w.sheep, g) + 6.0;
+    let t = cmd.target.unwrap();
+    assert!((t.distance(g) - radius).abs() < 1e-9, "{}", t.distance(g));
+    let from = w.dogs[0] - g;
+    let turned = from.perp_dot(t - g).atan2(from.dot(t - g)).abs();
+    assert!((turned - 3.0 / radius).abs() < 1e-9, "{turned}");
+}
+
 /// Twelve circles of radius 1.5 round `c`, 2 apart edge to edge (centres 9.66 from `c`, at
 /// 15° + k·30°), less those at the given indices: grown by the navigation's clearance (5.75)
 /// they close every way out, plain they leave 2-wide gaps.

@@ -20,7 +20,10 @@ use shepherd_geom::math::Vec2;
 #[serde(default, deny_unknown_fields)]
 pub struct NavigationConfig {
     /// Route every move round the obstacles grown by `clearance` ([`route_step`]) instead of
-    /// heading straight for the target.
+    /// heading straight for the target. Where those close every way, the route keeps the
+    /// model's obstacle range clear (the gaps the dog can pass: within range of two obstacles
+    /// their repulsion, weight 2, outweighs the pull of the target), and only where that
+    /// closes every way too, none (the plain obstacles, as `route_step` alone does).
     pub route: bool,
     /// The clearance a route keeps from the obstacles. `None`: the model's obstacle range plus
     /// half a dog step (5.75 by default), so a dog on its route is outside every obstacle's
@@ -214,7 +217,18 @@ impl Navigator {
             let circles = detour_circles(w, pos, target, clearance);
             route_step(pos, target, &circles, 0.0, w.params.dog_step)
         } else {
-            route_step(pos, target, w.obstacles, clearance, w.params.dog_step)
+            // Where the grown obstacles close every way, the gaps the dog can pass (at least
+            // twice the repulsion range: the repulsion's weight 2 outweighs the pull of the
+            // target, 1, within range of two obstacles), then the plain obstacles.
+            let levels = [w.params.obstacle_range, 0.0];
+            route::route_step_with(
+                pos,
+                target,
+                w.obstacles,
+                clearance,
+                &levels,
+                w.params.dog_step,
+            )
         };
         match step {
             RouteStep::Direct => cmd,

@@ -133,6 +133,19 @@ pub fn route_step(
     clearance: f64,
     lookahead: f64,
 ) -> RouteStep {
+    route_step_with(from, to, obstacles, clearance, &[0.0], lookahead)
+}
+
+/// [`route_step`] with the clearances tried after `clearance`, in order, where it closes every
+/// way (each one smaller than the last tried; larger or negative ones are passed over).
+pub(crate) fn route_step_with(
+    from: Vec2,
+    to: Vec2,
+    obstacles: &[Circle],
+    clearance: f64,
+    fallbacks: &[f64],
+    lookahead: f64,
+) -> RouteStep {
     let (to, clearance) = match straight(from, to, obstacles, clearance) {
         Straight::Direct => return RouteStep::Direct,
         Straight::Blocked => return RouteStep::Blocked,
@@ -143,8 +156,10 @@ pub fn route_step(
         return RouteStep::Blocked;
     }
     let mut tries = vec![(clearance, wanted)];
-    if clearance > 0.0 {
-        tries.push((0.0, grown(obstacles, 0.0, from, to)));
+    for &level in fallbacks {
+        if level < clearance && level >= 0.0 {
+            tries.push((level, grown(obstacles, level, from, to)));
+        }
     }
     for (kept, circles) in tries {
         if let Ok(path) = exact_shortest_path(from, to, &circles, 0.0) {

@@ -157,6 +157,22 @@ mod tests {
         );
     }
 
+    #[test]
+    fn around_route_has_no_way_from_inside_the_flocks_circle() {
+        // Why the policy walks out round the circle first (`around_flock`) from inside it:
+        // the circle is not cut back for the dog, so no route leaves it.
+        let flock = Circle::new(Vec2::ZERO, 10.0);
+        let (dog, target) = (Vec2::new(-7.0, 0.0), Vec2::new(18.0, 0.0));
+        assert_eq!(
+            around_route(dog, target, (&[], 5.75), flock, 1.5, false),
+            None
+        );
+        // From just outside it, a step along the tangent.
+        let outside = Vec2::new(-10.5, 0.0);
+        let (next, plain) = around_route(outside, target, (&[], 5.75), flock, 1.5, false).unwrap();
+        assert!(!plain && next.y.abs() > 1.0, "{next}");
+    }
+
     const GCM: Vec2 = Vec2::new(50.0, 50.0);
 
     fn bearing(p: Vec2) -> f64 {

@@ -4,6 +4,7 @@
 mod around;
 mod config;
 mod driving;
+mod flock_path;
 mod lookahead;
 
 pub use config::{ResolvedSettings, Stage1Aim, Stage1Pace, Unswdst1Config};
@@ -13,6 +14,7 @@ use crate::bounds::FieldBounds;
 use crate::error::{PolicyError, PolicyErrorKind};
 use crate::navigate::{routed_collecting_point, NavigationStats, Navigator};
 use crate::planner::{PlanReport, PlannerConfig, Stage1Scene, Stage2Scene};
+use flock_path::exact_flock_path;
 use rand::RngExt;
 use shepherd_de::{feasibility_cmp, Evaluation};
 use shepherd_flock::{
@@ -250,29 +252,6 @@ impl Tracked {
         let t = if c1 > c0 { (s - c0) / (c1 - c0) } else { 0.0 };
         Some(self.samples[j - 1].lerp(self.samples[j], t))
     }
-}
-
-/// The shortest path for the flock from `gcm` to `goal` round `obstacles`
-/// ([`exact_shortest_path`](crate::exact_shortest_path)), keeping the wanted flock radius
-/// `wanted` clear of every obstacle except where an end is closer (that growth is cut back to
-/// just inside the end, so a flock pinned in a gap is led out of it the short way); if no way
-/// is that wide, with the capped radius `r` the DE plans with. `None` if neither has a way
-/// (a narrower way is not tried: sheep are pushed back from any gap narrower than twice the
-/// obstacles' repulsion range, so squeezing the flock into one pins it there — measured).
-fn exact_flock_path(
-    gcm: Vec2,
-    goal: Vec2,
-    obstacles: &[Circle],
-    wanted: f64,
-    r: f64,
-) -> Option<crate::ExactPath> {
-    if obstacles.len() > crate::MAX_EXACT_CIRCLES {
-        return None;
-    }
-    let circles = crate::navigate::grown(obstacles, wanted, gcm, goal);
-    crate::exact_shortest_path(gcm, goal, &circles, 0.0)
-        .or_else(|_| crate::exact_shortest_path(gcm, goal, obstacles, r))
-        .ok()
 }
 
 /// A plan's result as the DE's evaluation, for the feasibility order.
@@ -662,7 +641,9 @@ impl Unswdst1Policy {
             return goal;
         }
         let (wanted, r) = self.stage2_flock_radii(w);
-        let Some(exact) = exact_flock_path(w.gcm, goal, w.obstacles, wanted, r) else {
+        let Some(exact) =
+            exact_flock_path(w.gcm, goal, w.obstacles, wanted, r, w.params.obstacle_range)
+        else {
             return goal;
         };
         let lookahead = self.sub_goal_distance(w);
@@ -881,9 +862,14 @@ impl Unswdst1Policy {
         let mut samples = report.samples.clone();
         let mut followed_exact = false;
         if let Some(ratio) = self.config.stage2_exact_fallback {
-            if let Some(exact) =
-                exact_flock_path(w.gcm, goal, &obstacles, if stalled { wanted } else { r }, r)
-            {
+            if let Some(exact) = exact_flock_path(
+                w.gcm,
+                goal,
+                &obstacles,
+                if stalled { wanted } else { r },
+                r,
+                w.params.obstacle_range,
+            ) {
                 if stalled || !report.is_feasible() || report.length > ratio * exact.length {
                     samples = exact.polyline(w.params.dog_step.max(1e-3));
                     followed_exact = true;
@@ -984,7 +970,13 @@ impl Unswdst1Policy {
         let radius = flock_spread(w.sheep, w.gcm).min(w.herd_radius()) + 3.0 * r_a;
         let dog = w.dogs[0];
         let nav = &self.config.navigation;
-        if nav.route && around::beyond_flock(dog, target, w.gcm) {
+        // From inside the flock's circle the routed walk has no way: the circle holds the dog
+        // and every route from it fails, and the dog walked straight through the flock
+        // (measured: 31-dense, N = 80, 79 of 80 sheep in the goal when the GCM passed the
+        // goal's centre, the driving point flipped and the dog drove the flock out the other
+        // side). There the unrouted walk round the circle below takes it out first.
+        let outside = dog.distance(w.gcm) >= radius;
+        if nav.route && outside && around::beyond_flock(dog, target, w.gcm) {
             // Round the flock and the obstacles together: the circle round the flock alone
             // can run into an obstacle, where the dog, stepping a little further round each
             // step, sits in the obstacle's repulsion (measured: 700 steps on a dense layout).
