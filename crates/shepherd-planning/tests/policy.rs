@@ -639,6 +639,41 @@ fn stage2_go_round_keeps_to_the_plain_obstacles_for_20_steps() {
 }
 
 #[test]
+fn stage2_go_round_stalled_on_the_plain_route_takes_a_gap_the_dog_can_pass() {
+    let (mut p, mut w, mut rng) = in_stage2();
+    let g = gcm(&w.sheep);
+    let dog = g - Vec2::new(20.0, 15.0);
+    w.dogs[0] = dog;
+    // Posts 6 and 7 (195°, 225°) gone: a hole 10.66 wide edge to edge, closed at the
+    // clearance 5.75, open at the repulsion range 5; the other gaps 2 wide.
+    w.obstacles = [w.obstacles.clone(), fence(dog, &[6, 7])].concat();
+    let hole = Vec2::from_angle(210f64.to_radians());
+    let mut heading = |p: &mut Unswdst1Policy, w: &World, rng: &mut ChaCha8Rng| {
+        let t = p.decide(&w.view(), 0, rng).target.unwrap();
+        (t - dog).normalize()
+    };
+    w.step = 2;
+    let plain = heading(&mut p, &w, &mut rng);
+    assert!(
+        plain.dot(hole) < 0.0,
+        "the plain route, toward the flock: {plain}"
+    );
+    // The dog does not move: the navigator counts a stall at step 2 + 25.
+    for step in 3..=27 {
+        w.step = step;
+        let h = heading(&mut p, &w, &mut rng);
+        assert!(h.dot(hole) < 0.0, "step {step}: still the plain route: {h}");
+    }
+    assert_eq!(p.navigation_stats().stalls, 1);
+    // From the next step the walk falls back to the gaps the dog can pass: the hole.
+    for step in [28, 40] {
+        w.step = step;
+        let h = heading(&mut p, &w, &mut rng);
+        assert!(h.dot(hole) > 0.5, "step {step}: {h}");
+    }
+}
+
+#[test]
 fn stage2_replans_when_the_flock_draws_together() {
     let (mut p, mut w, mut rng) = in_stage2();
     let planned = p.last_stage2_plan().unwrap().radius; // spread 4.24 + 5

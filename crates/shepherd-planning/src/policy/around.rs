@@ -43,28 +43,26 @@ pub(crate) fn around_flock(dog: Vec2, target: Vec2, gcm: Vec2, radius: f64, turn
 
 /// One step of a routed walk round the flock to `target`: `dog_step` along the shortest way
 /// round the flock's circle `flock` and the obstacles grown by `clearance`, or, where those
-/// close every way, round the flock and the plain obstacles; with `plain_only`, the plain
-/// ones at once. `Some((point, plain))`: where to head (`target` itself when nothing is in
-/// the way) and whether the plain obstacles' route gave it while the grown ones were tried
-/// first and closed every way; `None` when both close every way.
+/// close every way, round the flock and the obstacles grown by `floor` (0: the plain ones);
+/// with `floor_only`, those at once. `Some((point, fell))`: where to head (`target` itself
+/// when nothing is in the way) and whether the `floor` route gave it while the grown
+/// obstacles were tried first and closed every way; `None` when both close every way.
 ///
-/// The caller keeps to the plain obstacles for a while once they were needed
-/// (`AROUND_PLAIN_STEPS` in the policy): a step along the plain route (the short way round)
-/// can take the dog where the grown obstacles leave a way open the other way round, and a
-/// step along that brings it back.
+/// The caller keeps to the floor for a while once it was needed (`AROUND_PLAIN_STEPS` in the
+/// policy): a step along the plain route (the short way round) can take the dog where the
+/// grown obstacles leave a way open the other way round, and a step along that brings it
+/// back. Where the dog stalls on the plain route, the caller raises the floor to the
+/// obstacles' repulsion range for a while (the gaps the dog can pass).
 pub(crate) fn around_route(
     dog: Vec2,
     target: Vec2,
     (obstacles, clearance): (&[Circle], f64),
     flock: Circle,
     dog_step: f64,
-    plain_only: bool,
+    (floor, floor_only): (f64, bool),
 ) -> Option<(Vec2, bool)> {
-    let levels: &[f64] = if plain_only {
-        &[0.0]
-    } else {
-        &[clearance, 0.0]
-    };
+    let both = [clearance, floor];
+    let levels: &[f64] = if floor_only { &both[1..] } else { &both };
     for (level, &c) in levels.iter().enumerate() {
         let mut circles = super::inflate(obstacles, c);
         circles.push(flock);
@@ -107,8 +105,15 @@ mod tests {
         // Outside the ring, behind the circle at 15°: no straight way.
         let target = Vec2::new(15f64.to_radians().cos(), 15f64.to_radians().sin()) * 60.0;
         let closed = ring(&[]);
-        let (next, plain) =
-            around_route(Vec2::ZERO, target, (&closed, 5.75), FAR_FLOCK, 1.5, false).unwrap();
+        let (next, plain) = around_route(
+            Vec2::ZERO,
+            target,
+            (&closed, 5.75),
+            FAR_FLOCK,
+            1.5,
+            (0.0, false),
+        )
+        .unwrap();
         assert!(plain);
         assert!((next.length() - 1.5).abs() < 1e-9, "{next}");
         assert!(
@@ -118,12 +123,26 @@ mod tests {
         // One circle gone at 195° (west): the grown obstacles leave that way open, the long
         // way round, taken unless the plain ones are kept to.
         let open = ring(&[6]);
-        let (grown, plain) =
-            around_route(Vec2::ZERO, target, (&open, 5.75), FAR_FLOCK, 1.5, false).unwrap();
+        let (grown, plain) = around_route(
+            Vec2::ZERO,
+            target,
+            (&open, 5.75),
+            FAR_FLOCK,
+            1.5,
+            (0.0, false),
+        )
+        .unwrap();
         assert!(!plain);
         assert!(grown.x < 0.0, "west, through the hole: {grown}");
-        let (kept, plain) =
-            around_route(Vec2::ZERO, target, (&open, 5.75), FAR_FLOCK, 1.5, true).unwrap();
+        let (kept, plain) = around_route(
+            Vec2::ZERO,
+            target,
+            (&open, 5.75),
+            FAR_FLOCK,
+            1.5,
+            (0.0, true),
+        )
+        .unwrap();
         assert!(!plain, "already keeping to the plain obstacles");
         assert!(
             kept.x > 0.0 && kept.distance(next) < 1e-9,
@@ -138,19 +157,27 @@ mod tests {
                 (&closed, 5.75),
                 FAR_FLOCK,
                 1.5,
-                plain_only,
+                (0.0, plain_only),
             );
             assert_eq!(got, Some((clear, false)));
         }
         // Closed at both levels (the circles overlap): none.
         let sealed: Vec<Circle> = closed.iter().map(|c| Circle::new(c.center, 9.0)).collect();
         assert_eq!(
-            around_route(Vec2::ZERO, target, (&sealed, 5.75), FAR_FLOCK, 1.5, false),
+            around_route(
+                Vec2::ZERO,
+                target,
+                (&sealed, 5.75),
+                FAR_FLOCK,
+                1.5,
+                (0.0, false)
+            ),
             None
         );
         // The flock's circle counts at both levels: one round the target's side of the way.
         let flock = Circle::new(Vec2::new(5.0, 0.0), 3.0);
-        let (step, _) = around_route(Vec2::ZERO, clear, (&closed, 5.75), flock, 1.5, true).unwrap();
+        let (step, _) =
+            around_route(Vec2::ZERO, clear, (&closed, 5.75), flock, 1.5, (0.0, true)).unwrap();
         assert!(
             step.y.abs() > 0.1 && (step.length() - 1.5).abs() < 1e-9,
             "{step}"
@@ -164,12 +191,13 @@ mod tests {
         let flock = Circle::new(Vec2::ZERO, 10.0);
         let (dog, target) = (Vec2::new(-7.0, 0.0), Vec2::new(18.0, 0.0));
         assert_eq!(
-            around_route(dog, target, (&[], 5.75), flock, 1.5, false),
+            around_route(dog, target, (&[], 5.75), flock, 1.5, (0.0, false)),
             None
         );
         // From just outside it, a step along the tangent.
         let outside = Vec2::new(-10.5, 0.0);
-        let (next, plain) = around_route(outside, target, (&[], 5.75), flock, 1.5, false).unwrap();
+        let (next, plain) =
+            around_route(outside, target, (&[], 5.75), flock, 1.5, (0.0, false)).unwrap();
         assert!(!plain && next.y.abs() > 1.0, "{next}");
     }
 

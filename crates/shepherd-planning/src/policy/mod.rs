@@ -354,6 +354,9 @@ pub struct Unswdst1Policy {
     /// Until this step a walk round the flock routes round the plain obstacles without
     /// trying the grown ones first ([`AROUND_PLAIN_STEPS`]).
     around_plain_until: u64,
+    /// Until this step a walk round the flock falls back to the obstacles grown by their
+    /// repulsion range, not the plain ones (the dog stalled on the plain route).
+    around_floor_until: u64,
 }
 
 /// Steps a walk round the flock keeps to the plain obstacles once the grown ones closed every
@@ -464,6 +467,7 @@ impl Unswdst1Policy {
             sub_goal: None,
             lookahead: lookahead::Lookahead::default(),
             around_plain_until: 0,
+            around_floor_until: 0,
         }
     }
 
@@ -985,13 +989,26 @@ impl Unswdst1Policy {
             // that move round the obstacles).
             let clearance = nav.clearance_for(w.params);
             let flock = Circle::new(w.gcm, radius);
-            let plain_only = w.step < self.around_plain_until;
+            if stalled && w.step < self.around_plain_until {
+                // Stalled on the plain route (a gap narrower than twice the repulsion range
+                // holds the dog at its mouth: 43-near_goal N = 20, 550 steps at an 8.2-wide
+                // gap): the gaps it can pass, for a while.
+                self.around_plain_until = 0;
+                self.around_floor_until = w.step + AROUND_PLAIN_STEPS;
+            }
+            let floor = if w.step < self.around_floor_until {
+                w.params.obstacle_range
+            } else {
+                0.0
+            };
+            let floor_only = w.step < self.around_plain_until;
             let grown = (w.obstacles, clearance);
-            if let Some((next, plain)) =
-                around::around_route(dog, target, grown, flock, w.params.dog_step, plain_only)
+            let levels = (floor, floor_only);
+            if let Some((next, fell)) =
+                around::around_route(dog, target, grown, flock, w.params.dog_step, levels)
             {
-                if plain {
-                    // The grown obstacles closed every way: keep to the plain ones.
+                if fell {
+                    // The grown obstacles closed every way: keep to the floor.
                     self.around_plain_until = w.step + AROUND_PLAIN_STEPS;
                 }
                 return DogCommand::go(next, mode);
