@@ -648,7 +648,7 @@ fn stage2_go_round_stalled_on_the_plain_route_takes_a_gap_the_dog_can_pass() {
     // clearance 5.75, open at the repulsion range 5; the other gaps 2 wide.
     w.obstacles = [w.obstacles.clone(), fence(dog, &[6, 7])].concat();
     let hole = Vec2::from_angle(210f64.to_radians());
-    let mut heading = |p: &mut Unswdst1Policy, w: &World, rng: &mut ChaCha8Rng| {
+    let heading = |p: &mut Unswdst1Policy, w: &World, rng: &mut ChaCha8Rng| {
         let t = p.decide(&w.view(), 0, rng).target.unwrap();
         (t - dog).normalize()
     };
