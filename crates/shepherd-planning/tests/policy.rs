@@ -515,6 +515,18 @@ fn stage2_collects_a_stray_sheep() {
     assert!(cmd.target.unwrap().distance(expected) < 1e-9);
 }
 
+/// Asserts that `t` is on the circle of radius min(spread, f(9)) + 3·r_a round the GCM of
+/// `w`'s flock, 2·δ_s/radius round from the dog's bearing; returns the radius.
+fn assert_one_step_round_the_flocks_circle(w: &World, t: Vec2) -> f64 {
+    let g = gcm(&w.sheep);
+    let radius = shepherd_flock::flock_spread(&w.sheep, g) + 6.0;
+    assert!((t.distance(g) - radius).abs() < 1e-9, "{}", t.distance(g));
+    let from = w.dogs[0] - g;
+    let turned = from.perp_dot(t - g).atan2(from.dot(t - g)).abs();
+    assert!((turned - 3.0 / radius).abs() < 1e-9, "{turned}");
+    radius
+}
+
 #[test]
 fn stage2_goes_round_a_flock_it_is_in_front_of() {
     // Without routing (the navigation as published): on the circle round the GCM.
@@ -528,13 +540,7 @@ fn stage2_goes_round_a_flock_it_is_in_front_of() {
     w.step = 2;
     let cmd = p.decide(&w.view(), 0, &mut rng);
     assert_eq!(cmd.mode, DogMode::DrivingPath);
-    // On the circle of radius min(spread, f(9)) + 3·r_a round the GCM, 2·δ_s/radius round.
-    let radius = shepherd_flock::flock_spread(&w.sheep, g) + 6.0;
-    let t = cmd.target.unwrap();
-    assert!((t.distance(g) - radius).abs() < 1e-9, "{}", t.distance(g));
-    let from = w.dogs[0] - g;
-    let turned = from.perp_dot(t - g).atan2(from.dot(t - g)).abs();
-    assert!((turned - 3.0 / radius).abs() < 1e-9, "{turned}");
+    let radius = assert_one_step_round_the_flocks_circle(&w, cmd.target.unwrap());
     // With routing (the default): δ_s along the shortest way round that circle, i.e. along
     // its tangent from the dog (25 from the GCM), never into it.
     let (mut r, mut w3, mut rng3) = in_stage2();
@@ -577,12 +583,7 @@ fn stage2_from_inside_the_flocks_circle_walks_out_round_it_not_through_the_flock
     w.step = 2;
     let cmd = p.decide(&w.view(), 0, &mut rng);
     assert_eq!(cmd.mode, DogMode::DrivingPath);
-    let radius = shepherd_flock::flock_spread(&w.sheep, g) + 6.0;
-    let t = cmd.target.unwrap();
-    assert!((t.distance(g) - radius).abs() < 1e-9, "{}", t.distance(g));
-    let from = w.dogs[0] - g;
-    let turned = from.perp_dot(t - g).atan2(from.dot(t - g)).abs();
-    assert!((turned - 3.0 / radius).abs() < 1e-9, "{turned}");
+    assert_one_step_round_the_flocks_circle(&w, cmd.target.unwrap());
 }
 
 /// Twelve circles of radius 1.5 round `c`, 2 apart edge to edge (centres 9.66 from `c`, at
