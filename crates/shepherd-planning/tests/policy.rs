@@ -666,12 +666,18 @@ fn stage2_go_round_stalled_on_the_plain_route_takes_a_gap_the_dog_can_pass() {
         assert!(h.dot(hole) < 0.0, "step {step}: still the plain route: {h}");
     }
     assert_eq!(p.navigation_stats().stalls, 1);
-    // From the next step the walk falls back to the gaps the dog can pass: the hole.
-    for step in [28, 40] {
+    // From the next step the walk falls back to the gaps the dog can pass: the hole, for the
+    // 20 steps from 28 to 47.
+    for step in [28, 40, 47] {
         w.step = step;
         let h = heading(&mut p, &w, &mut rng);
         assert!(h.dot(hole) > 0.5, "step {step}: {h}");
     }
+    // Then the plain obstacles again (no stall since: the next is due at step 52).
+    w.step = 48;
+    let h = heading(&mut p, &w, &mut rng);
+    assert!(h.dot(hole) < 0.0, "step 48: the plain route again: {h}");
+    assert_eq!(p.navigation_stats().stalls, 1);
 }
 
 #[test]
