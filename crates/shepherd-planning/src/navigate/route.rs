@@ -194,6 +194,57 @@ mod tests {
         assert_eq!(route_step(from, to, &pair, 3.0, 1.5), RouteStep::Direct);
     }
 
+    /// Circles of radius 5 on a ring of radius 30 round the origin, `gap` apart edge to edge
+    /// but for one opening `open` wide facing −y.
+    fn ring_with_opening(gap: f64, open: f64) -> Vec<Circle> {
+        let angle = |g: f64| 2.0 * ((10.0 + g) / 60.0).asin();
+        let rest = std::f64::consts::TAU - angle(open);
+        let n = (rest / angle(gap)).ceil() as usize + 1;
+        let spacing = rest / (n - 1) as f64;
+        (0..n)
+            .map(|k| {
+                let a = -std::f64::consts::FRAC_PI_2 + angle(open) / 2.0 + k as f64 * spacing;
+                Circle::new(Vec2::new(a.cos(), a.sin()) * 30.0, 5.0)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn fallback_levels_are_tried_in_order_and_negative_ones_passed_over() {
+        let (from, to) = (Vec2::new(0.0, 60.0), Vec2::ZERO);
+        // Gaps 2 wide, one opening 10.6 wide on the far side: closed at 5.75, open at 5.
+        let ring = ring_with_opening(2.0, 10.6);
+        let kept = |levels: &[f64]| match route_step_with(from, to, &ring, 5.75, levels, 1.5) {
+            RouteStep::Around { clearance, .. } => clearance,
+            other => panic!("{levels:?}: {other:?}"),
+        };
+        assert_eq!(kept(&[5.0, 0.0]), 5.0);
+        assert_eq!(kept(&[0.0]), 0.0);
+        // Levels not below the clearance are passed over.
+        assert_eq!(kept(&[6.0, 0.0]), 0.0);
+        // A ring of touching circles (gaps 0, the opening 0.5): closed plain. A negative level
+        // is not tried (shrunk obstacles would open it).
+        let closed = ring_with_opening(0.0, 0.5);
+        assert_eq!(
+            route_step_with(from, to, &closed, 5.75, &[-1.0], 1.5),
+            RouteStep::Blocked
+        );
+        assert!(matches!(
+            route_step_with(
+                from,
+                to,
+                &closed
+                    .iter()
+                    .map(|c| Circle::new(c.center, 4.0))
+                    .collect::<Vec<_>>(),
+                5.75,
+                &[0.0],
+                1.5
+            ),
+            RouteStep::Around { .. }
+        ));
+    }
+
     #[test]
     fn ends_within_the_clearance_still_get_a_route() {
         // The dog 2 from the obstacle's edge (inside its 5.5 clearance), the target behind it.

@@ -100,9 +100,9 @@ mod tests {
         let wide = ring(goal, 32.0, None);
         let path = exact_flock_path(gcm, goal, &wide, 20.0, 15.0, 5.0).expect("a way");
         assert!((path.length - 100.0).abs() < 1e-6, "{}", path.length);
-        // A gap 12 wide in front and one 16 wide behind: the wider one (open at r/2 = 7.5,
+        // A gap 12 wide in front and one 15.2 wide behind: the wider one (open at r/2 = 7.5,
         // where the near one is closed), round the ring, though the near one is open at 5.
-        let two = ring(goal, 12.0, Some(16.0));
+        let two = ring(goal, 12.0, Some(15.2));
         let path = exact_flock_path(gcm, goal, &two, 20.0, 15.0, 5.0).expect("a way");
         assert!(path.length > 180.0, "{}", path.length);
         let clear = (0..200)
