@@ -218,10 +218,10 @@ mod tests {
             RouteStep::Around { clearance, .. } => clearance,
             other => panic!("{levels:?}: {other:?}"),
         };
-        assert_eq!(kept(&[5.0, 0.0]), 5.0);
-        assert_eq!(kept(&[0.0]), 0.0);
+        assert_eq!(kept(&[5.0, 0.0]).to_bits(), 5f64.to_bits());
+        assert_eq!(kept(&[0.0]).to_bits(), 0f64.to_bits());
         // Levels not below the clearance are passed over.
-        assert_eq!(kept(&[6.0, 0.0]), 0.0);
+        assert_eq!(kept(&[6.0, 0.0]).to_bits(), 0f64.to_bits());
         // A ring of touching circles (gaps 0, the opening 0.5): closed plain. A negative level
         // is not tried (shrunk obstacles would open it).
         let closed = ring_with_opening(0.0, 0.5);
