@@ -62,8 +62,12 @@ pub(crate) const HYSTERESIS: f64 = 1.0;
 /// Directions round the sheep.
 pub(crate) const DIRECTIONS: usize = 16;
 /// Candidate distances from the sheep beyond the first, which is the radius of its stop disc
-/// ([`stop_disc`]: just outside where the stop rule freezes the dog).
-pub(crate) const FAR_DISTANCES: [f64; 3] = [12.0, 20.0, 35.0];
+/// ([`stop_disc`]: just outside where the stop rule freezes the dog). The push is a unit
+/// vector anywhere within `r_s` (65), so points up to just inside it push as hard: 50 and 62
+/// were added on 2026-12-22 (a sheep at the end of a bay on 44-mixed N = 20 is freed from
+/// 50–62 away, where no nearer point frees it; the suite 493 → 494 of 500). 24 directions
+/// instead of 16 did worse (493).
+pub(crate) const FAR_DISTANCES: [f64; 5] = [12.0, 20.0, 35.0, 50.0, 62.0];
 
 /// The radius round a sheep within which the dog's way to a candidate point does not go, and
 /// the nearest candidate distance: the stop rule's `dog_stop_factor·r_a` plus a quarter `r_a`
@@ -426,6 +430,17 @@ mod tests {
         // The 20 and 35 points straight south are cut by the field's edge; the 12 one stays.
         assert!(c.iter().any(|o| o.distance(Vec2::new(0.0, -12.0)) < 1e-9));
         assert!(!c.iter().any(|o| o.distance(Vec2::new(0.0, -20.0)) < 1e-9));
+        // East, every distance up to just inside r_s: 3.25·r_a, 12, 20, 35, 50, 62.
+        let east: Vec<f64> = c[1..]
+            .iter()
+            .filter(|o| o.y.abs() < 1e-9 && o.x > 0.0)
+            .map(|o| o.x)
+            .collect();
+        let expected = [6.5, 12.0, 20.0, 35.0, 50.0, 62.0];
+        assert_eq!(east.len(), expected.len(), "{east:?}");
+        for (got, want) in east.iter().zip(expected) {
+            assert!((got - want).abs() < 1e-9, "{east:?}");
+        }
     }
 
     #[test]
