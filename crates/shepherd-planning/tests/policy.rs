@@ -9,8 +9,8 @@ mod table2;
 use proptest::prelude::*;
 use rand::SeedableRng;
 use shepherd_flock::{
-    gcm, ChaCha8Rng, Circle, DogMode, Field, Goal, HerdingPolicy, ModelParams, NoRecorder,
-    Simulation, SuccessCriterion, Vec2, WorldView,
+    gcm, ChaCha8Rng, Circle, DogCommand, DogMode, Field, Goal, HerdingPolicy, ModelParams,
+    NoRecorder, Simulation, SuccessCriterion, Vec2, WorldView,
 };
 use shepherd_planning::{
     exact_shortest_path, place_driving_point, DrivingPointRule, FieldBounds, InitialPaths,
@@ -600,20 +600,38 @@ fn fence(c: Vec2, missing: &[usize]) -> Vec<Circle> {
         .collect()
 }
 
-#[test]
-fn stage2_go_round_keeps_to_the_plain_obstacles_for_20_steps() {
-    let (mut p, mut w, mut rng) = in_stage2();
-    // The dog between the flock and the goal (its driving point on the far side), fenced in.
+/// In stage 2 with the dog 25 from the GCM between the flock and the goal (its driving point
+/// on the far side): the policy, the world, the RNG, the dog's position and the GCM.
+fn dog_before_the_flock() -> (Unswdst1Policy, World, ChaCha8Rng, Vec2, Vec2) {
+    let (p, mut w, rng) = in_stage2();
     let g = gcm(&w.sheep);
     let dog = g - Vec2::new(20.0, 15.0);
     w.dogs[0] = dog;
+    (p, w, rng, dog, g)
+}
+
+/// The policy's command at `w`, and the unit direction from `dog` to its target.
+fn command_from(
+    p: &mut Unswdst1Policy,
+    w: &World,
+    rng: &mut ChaCha8Rng,
+    dog: Vec2,
+) -> (DogCommand, Vec2) {
+    let cmd = p.decide(&w.view(), 0, rng);
+    (cmd, (cmd.target.unwrap() - dog).normalize())
+}
+
+#[test]
+fn stage2_go_round_keeps_to_the_plain_obstacles_for_20_steps() {
+    // The dog between the flock and the goal (its driving point on the far side), fenced in.
+    let (mut p, mut w, mut rng, dog, g) = dog_before_the_flock();
     let base = w.obstacles.clone();
     let heading = |p: &mut Unswdst1Policy, w: &World, rng: &mut ChaCha8Rng| {
-        let cmd = p.decide(&w.view(), 0, rng);
+        let (cmd, h) = command_from(p, w, rng, dog);
         assert_eq!(cmd.mode, DogMode::DrivingPath);
         let t = cmd.target.unwrap();
         assert!((t.distance(dog) - 1.5).abs() < 1e-6, "{t}");
-        (t - dog).normalize()
+        h
     };
     // Step 2: every way out closed by the grown obstacles, so through a plain gap.
     w.obstacles = [base.clone(), fence(dog, &[])].concat();
@@ -641,18 +659,13 @@ fn stage2_go_round_keeps_to_the_plain_obstacles_for_20_steps() {
 
 #[test]
 fn stage2_go_round_stalled_on_the_plain_route_takes_a_gap_the_dog_can_pass() {
-    let (mut p, mut w, mut rng) = in_stage2();
-    let g = gcm(&w.sheep);
-    let dog = g - Vec2::new(20.0, 15.0);
-    w.dogs[0] = dog;
+    let (mut p, mut w, mut rng, dog, _) = dog_before_the_flock();
     // Posts 6 and 7 (195°, 225°) gone: a hole 10.66 wide edge to edge, closed at the
     // clearance 5.75, open at the repulsion range 5; the other gaps 2 wide.
     w.obstacles = [w.obstacles.clone(), fence(dog, &[6, 7])].concat();
     let hole = Vec2::from_angle(210f64.to_radians());
-    let heading = |p: &mut Unswdst1Policy, w: &World, rng: &mut ChaCha8Rng| {
-        let t = p.decide(&w.view(), 0, rng).target.unwrap();
-        (t - dog).normalize()
-    };
+    let heading =
+        |p: &mut Unswdst1Policy, w: &World, rng: &mut ChaCha8Rng| command_from(p, w, rng, dog).1;
     w.step = 2;
     let plain = heading(&mut p, &w, &mut rng);
     assert!(

@@ -137,7 +137,7 @@ pub fn route_step(
 }
 
 /// [`route_step`] with the clearances tried after `clearance`, in order, where it closes every
-/// way (each one smaller than the last tried; larger or negative ones are passed over).
+/// way (those not below `clearance`, and negative ones, are passed over).
 pub(crate) fn route_step_with(
     from: Vec2,
     to: Vec2,

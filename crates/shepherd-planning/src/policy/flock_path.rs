@@ -33,22 +33,17 @@ pub(super) fn exact_flock_path(
         return None;
     }
     let circles = crate::navigate::grown(obstacles, wanted, gcm, goal);
+    // The clearances after the wanted one: r, then r/2, r/4, … while above `range`, then
+    // `range` (a way open at `range ≥ r` would have been open at `r`).
+    let halved = std::iter::successors(Some(0.5 * r), |c| Some(0.5 * c)).take_while(|&c| c > range);
+    let narrowest = (range < r).then_some(range);
     crate::exact_shortest_path(gcm, goal, &circles, 0.0)
-        .or_else(|_| crate::exact_shortest_path(gcm, goal, obstacles, r))
         .ok()
-        // (A way open at `range ≥ r` would have been open at `r`.)
         .or_else(|| {
-            // The widest way left, halving the clearance: r/2, r/4, … while above `range`.
-            let mut c = 0.5 * r;
-            while c > range {
-                if let Ok(p) = crate::exact_shortest_path(gcm, goal, obstacles, c) {
-                    return Some(p);
-                }
-                c *= 0.5;
-            }
-            (range < r)
-                .then(|| crate::exact_shortest_path(gcm, goal, obstacles, range).ok())
-                .flatten()
+            std::iter::once(r)
+                .chain(halved)
+                .chain(narrowest)
+                .find_map(|c| crate::exact_shortest_path(gcm, goal, obstacles, c).ok())
         })
 }
 

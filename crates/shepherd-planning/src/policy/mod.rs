@@ -351,9 +351,10 @@ pub struct Unswdst1Policy {
     sub_goal: Option<Vec2>,
     /// The lookahead's state ([`Unswdst1Config::stuck_lookahead`]).
     lookahead: lookahead::Lookahead,
-    /// Until this step a walk round the flock routes round the plain obstacles without
-    /// trying the grown ones first ([`AROUND_PLAIN_STEPS`]).
-    around_plain_until: u64,
+    /// Until this step a walk round the flock routes round its floor (the plain obstacles, or
+    /// those grown by their range while `around_floor_until` holds) without trying the grown
+    /// ones first ([`AROUND_PLAIN_STEPS`]).
+    around_floor_only_until: u64,
     /// Until this step a walk round the flock falls back to the obstacles grown by their
     /// repulsion range, not the plain ones (the dog stalled on the plain route).
     around_floor_until: u64,
@@ -466,7 +467,7 @@ impl Unswdst1Policy {
             stage1_spacing: None,
             sub_goal: None,
             lookahead: lookahead::Lookahead::default(),
-            around_plain_until: 0,
+            around_floor_only_until: 0,
             around_floor_until: 0,
         }
     }
@@ -984,16 +985,17 @@ impl Unswdst1Policy {
             // Round the flock and the obstacles together: the circle round the flock alone
             // can run into an obstacle, where the dog, stepping a little further round each
             // step, sits in the obstacle's repulsion (measured: 700 steps on a dense layout).
-            // Where the flock's circle and the grown obstacles close every way, the plain
-            // obstacles; where those do too, through the flock (the navigator still routes
-            // that move round the obstacles).
+            // Where the flock's circle and the grown obstacles close every way, the floor (the
+            // plain obstacles; the gaps the dog can pass after a stall there); where that
+            // closes every way too, through the flock (the navigator still routes that move
+            // round the obstacles).
             let clearance = nav.clearance_for(w.params);
             let flock = Circle::new(w.gcm, radius);
-            if stalled && w.step < self.around_plain_until {
+            if stalled && w.step < self.around_floor_only_until {
                 // Stalled on the plain route (a gap narrower than twice the repulsion range
                 // holds the dog at its mouth: 43-near_goal N = 20, 550 steps at an 8.2-wide
                 // gap): the gaps it can pass, for a while.
-                self.around_plain_until = 0;
+                self.around_floor_only_until = 0;
                 self.around_floor_until = w.step + AROUND_PLAIN_STEPS;
             }
             let floor = if w.step < self.around_floor_until {
@@ -1001,7 +1003,7 @@ impl Unswdst1Policy {
             } else {
                 0.0
             };
-            let floor_only = w.step < self.around_plain_until;
+            let floor_only = w.step < self.around_floor_only_until;
             let grown = (w.obstacles, clearance);
             let levels = (floor, floor_only);
             if let Some((next, fell)) =
@@ -1009,7 +1011,7 @@ impl Unswdst1Policy {
             {
                 if fell {
                     // The grown obstacles closed every way: keep to the floor.
-                    self.around_plain_until = w.step + AROUND_PLAIN_STEPS;
+                    self.around_floor_only_until = w.step + AROUND_PLAIN_STEPS;
                 }
                 return DogCommand::go(next, mode);
             }
